@@ -1,0 +1,60 @@
+"""Scalar spring laws e = k·f(x), vectorised, with f′ and f″.
+
+``x`` is the strain measure of one element: ℓ − ℓ₀ (mm) for an axial spring,
+an angle change (rad) for a bending or pivot spring.  ``k`` is the stiffness
+per element (N/mm for axial, N·mm for angular).  A law is a tiny object
+with ``terms(x, k) -> (e, de/dx, d²e/dx²)``; new physics (stiffening,
+softening, locking) is a new law, never an edit of the assembly.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Quadratic", "Cosine", "Polynomial"]
+
+
+@dataclass(frozen=True)
+class Quadratic:
+    """e = ½·k·x² — the paper's axial (Eq. 2) and pivot shear (Eq. 3) law."""
+
+    def terms(self, x, k):
+        return 0.5 * k * x * x, k * x, k * np.ones_like(x)
+
+
+@dataclass(frozen=True)
+class Cosine:
+    """e = k·(1 − cos x) = k·(1 + cos β) with β = π − x — the paper's bending law (Eq. 1).
+
+    ``x`` is the turning angle between consecutive links (rad), 0 when straight.
+    """
+
+    def terms(self, x, k):
+        c = np.cos(x)
+        return k * (1.0 - c), k * np.sin(x), k * c
+
+
+@dataclass(frozen=True)
+class Polynomial:
+    """e = k·(x²/2 + c3·x³/3 + c4·x⁴/4): a quadratic spring that stiffens or softens.
+
+    Parameters
+    ----------
+    c3 : float
+        Cubic coefficient, 1/[x] (1/mm axial, 1/rad angular); sign makes the
+        law asymmetric (tension stiffer than compression when > 0).
+    c4 : float
+        Quartic coefficient, 1/[x]² (1/mm² or 1/rad²); > 0 stiffens both ways
+        (locking), < 0 softens.
+    """
+
+    c3: float = 0.0
+    c4: float = 0.0
+
+    def terms(self, x, k):
+        x2 = x * x
+        e = k * (0.5 * x2 + self.c3 * x2 * x / 3.0 + self.c4 * x2 * x2 / 4.0)
+        de = k * (x + self.c3 * x2 + self.c4 * x2 * x)
+        d2e = k * (1.0 + 2.0 * self.c3 * x + 3.0 * self.c4 * x2)
+        return e, de, d2e

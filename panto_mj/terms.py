@@ -1,0 +1,156 @@
+"""Element families of the Piola–Hencky energy, vectorised over elements.
+
+Every energy term of the seed paper is one of two kinds:
+
+* :class:`Axial` — a spring on the distance between two points,
+  e = k·f(ℓ − ℓ₀)  (Eq. 2 with the quadratic law);
+* :class:`Angle` — a spring on the signed angle Δ from vector e₁ = x_b − x_a
+  to vector e₂ = x_d − x_c, e = k·f(Δ − Δ₀).  Bending at a joint (Eq. 1) takes
+  e₁, e₂ the two links (x = turning angle, cosine law); a pivot quadrant
+  (Eq. 3) takes e₁, e₂ the two rays from the pivot (Δ₀ = π/2, quadratic law).
+
+``evaluate(X)`` returns per-element energy, gradient and Hessian with
+respect to the element's own point coordinates (``coords``, flattened
+``2·point + component`` indices into the full position vector), so that one
+assembler serves every family — and any family a modifier adds.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .laws import Quadratic
+
+__all__ = ["Axial", "Angle"]
+
+
+def _coords(points):
+    points = np.asarray(points)
+    return np.stack([2 * points, 2 * points + 1], axis=-1).reshape(len(points), -1)
+
+
+@dataclass
+class Axial:
+    """Springs on point distances.
+
+    Parameters
+    ----------
+    pairs : (n, 2) int
+        Point indices (i, j).
+    rest : (n,) float
+        Rest length ℓ₀, mm.
+    k : (n,) float
+        Stiffness, N/mm for the quadratic law.
+    law : object
+        A law from :mod:`panto_mj.laws` (default quadratic, Eq. 2).
+    kind : str
+        Energy channel the family reports to ('a', 'b' or 's').
+    owners : (n, 2) int
+        Links the element's energy is shared by (for per-link maps).
+    """
+
+    pairs: np.ndarray
+    rest: np.ndarray
+    k: np.ndarray
+    law: object = field(default_factory=Quadratic)
+    kind: str = "a"
+    owners: np.ndarray | None = None
+
+    @property
+    def coords(self):
+        return _coords(self.pairs)
+
+    def strain(self, X):
+        """ℓ − ℓ₀ per element, mm."""
+        d = X[self.pairs[:, 1]] - X[self.pairs[:, 0]]
+        return np.hypot(d[:, 0], d[:, 1]) - self.rest
+
+    def evaluate(self, X, hessian=True):
+        d = X[self.pairs[:, 1]] - X[self.pairs[:, 0]]
+        ell = np.hypot(d[:, 0], d[:, 1])
+        e, de, d2e = self.law.terms(ell - self.rest, self.k)
+        n = d / ell[:, None]
+        gd = de[:, None] * n
+        g = np.concatenate([-gd, gd], axis=1)
+        if not hessian:
+            return e, g, None
+        nn = n[:, :, None] * n[:, None, :]
+        Hd = d2e[:, None, None] * nn + (de / ell)[:, None, None] * (np.eye(2) - nn)
+        H = np.empty((len(e), 4, 4))
+        H[:, :2, :2] = Hd
+        H[:, 2:, 2:] = Hd
+        H[:, :2, 2:] = -Hd
+        H[:, 2:, :2] = -Hd
+        return e, g, H.reshape(len(e), 16)
+
+
+def _dtheta(e):
+    """Gradient and Hessian of the polar angle of vectors e (n, 2)."""
+    r2 = e[:, 0] ** 2 + e[:, 1] ** 2
+    g = np.stack([-e[:, 1], e[:, 0]], axis=1) / r2[:, None]
+    xy = 2 * e[:, 0] * e[:, 1] / r2**2
+    d = (e[:, 1] ** 2 - e[:, 0] ** 2) / r2**2
+    M = np.stack([np.stack([xy, d], 1), np.stack([d, -xy], 1)], 1)
+    return g, M
+
+
+@dataclass
+class Angle:
+    """Springs on the signed angle from e₁ = x_b − x_a to e₂ = x_d − x_c.
+
+    Parameters
+    ----------
+    quads : (n, 4) int
+        Point indices (a, b, c, d).
+    rest : (n,) float
+        Rest angle Δ₀, rad (0 for a straight joint, π/2 for a pivot quadrant).
+    k : (n,) float
+        Stiffness, N·mm (per element; Eq. 1 ``b``, Eq. 3 ``s``).
+    law : object
+        A law from :mod:`panto_mj.laws`.
+    kind : str
+        Energy channel ('b' bending, 's' shear).
+    owners : (n, 2) int
+        Links the element's energy is shared by (for per-link maps).
+    """
+
+    quads: np.ndarray
+    rest: np.ndarray
+    k: np.ndarray
+    law: object = field(default_factory=Quadratic)
+    kind: str = "b"
+    owners: np.ndarray | None = None
+
+    @property
+    def coords(self):
+        return _coords(self.quads)
+
+    def strain(self, X):
+        """Δ − Δ₀ per element, rad, wrapped to (−π, π]."""
+        q = self.quads
+        e1, e2 = X[q[:, 1]] - X[q[:, 0]], X[q[:, 3]] - X[q[:, 2]]
+        ang = np.arctan2(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0], (e1 * e2).sum(1))
+        return np.angle(np.exp(1j * (ang - self.rest)))
+
+    def evaluate(self, X, hessian=True):
+        q = self.quads
+        e1, e2 = X[q[:, 1]] - X[q[:, 0]], X[q[:, 3]] - X[q[:, 2]]
+        ang = np.arctan2(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0], (e1 * e2).sum(1))
+        x = np.remainder(ang - self.rest + np.pi, 2 * np.pi) - np.pi
+        e, de, d2e = self.law.terms(x, self.k)
+        g1, M1 = _dtheta(e1)
+        g2, M2 = _dtheta(e2)
+        G = np.concatenate([g1, -g1, -g2, g2], axis=1)  # dΔ/d(x_a, x_b, x_c, x_d)
+        g = de[:, None] * G
+        if not hessian:
+            return e, g, None
+        H = d2e[:, None, None] * G[:, :, None] * G[:, None, :]
+        for blk, M in ((0, -M1), (2, M2)):
+            s = de[:, None, None] * M
+            i, j = 2 * blk, 2 * blk + 2
+            H[:, i:i + 2, i:i + 2] += s
+            H[:, j:j + 2, j:j + 2] += s
+            H[:, i:i + 2, j:j + 2] -= s
+            H[:, j:j + 2, i:i + 2] -= s
+        return e, g, H.reshape(len(e), 64)
