@@ -21,6 +21,7 @@ from functools import cached_property
 import numpy as np
 import scipy.sparse as sp
 
+from .errors import InputError
 from .lattice import Lattice
 from .laws import Cosine, Quadratic
 from .terms import Angle, Axial
@@ -50,7 +51,7 @@ class Stiffness:
         for name in ("a", "b", "s"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
-                raise ValueError(f"stiffness {name} = {v!r} must be finite and > 0 "
+                raise InputError(f"stiffness {name} = {v!r} must be finite and > 0 "
                                  f"({'N/mm' if name == 'a' else 'N·mm'})")
 
     def as_tuple(self):
@@ -231,9 +232,9 @@ def build_model(lattice: Lattice, stiffness: Stiffness | tuple = Stiffness(), *,
     if not isinstance(stiffness, Stiffness):
         stiffness = Stiffness(*stiffness)
     if bending not in ("cosine", "quadratic"):
-        raise ValueError(f"bending = {bending!r}: use 'cosine' (Eq. 1) or 'quadratic'")
+        raise InputError(f"bending = {bending!r}: use 'cosine' (Eq. 1) or 'quadratic'")
     if not (np.isfinite(u_max) and u_max != 0):
-        raise ValueError(f"u_max = {u_max!r} mm must be finite and non-zero")
+        raise InputError(f"u_max = {u_max!r} mm must be finite and non-zero")
     lat = lattice
     X0 = lat.X0
     L = lat.links

@@ -1,0 +1,1 @@
+"""Subcommands of ``panto-mj``; see :mod:`panto_mj.cli`."""
