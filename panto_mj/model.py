@@ -95,6 +95,11 @@ class Model:
         Machine travel at λ = 1, mm.
     meta : dict
         Provenance: stiffnesses and effects applied.
+    observe : (n_main, m) int, optional
+        Points whose mean is main node k's position as a camera sees it
+        (default: point k itself).  A modifier that splits a pivot into two
+        layer points sets it to the pair (the format's "midway between the
+        two fiber layers").
     """
 
     lattice: Lattice
@@ -104,6 +109,7 @@ class Model:
     ubar: np.ndarray
     u_max: float = 12.0
     meta: dict = field(default_factory=dict)
+    observe: np.ndarray | None = None
 
     # ----------------------------------------------------------- structure
     @property
@@ -121,6 +127,13 @@ class Model:
         m = self.dof >= 0
         x[m] += q[self.dof[m]]
         return x.reshape(-1, 2)
+
+    def main_positions(self, X):
+        """Main-node positions (…, n_main, 2), mm, from point positions X (…, points, 2)."""
+        X = np.asarray(X)
+        if self.observe is None:
+            return X[..., : self.lattice.n_main, :]
+        return X[..., self.observe, :].mean(axis=-2)
 
     def displacements(self, X, lam=None):
         """Inverse of :meth:`positions` for the unknowns: q (mm) from positions X (mm)."""

@@ -106,3 +106,55 @@ def lattice_map(lattice, X, values, *, per="link", title="", cbar_label="", cmap
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def fit_figure(result, recordings, title="fit"):
+    """Data against fit and the residuals, one column per channel (force; positions)."""
+    chans = sorted({c.name for c in result.channels}, key=["R_N", "xy_mm"].index)
+    fig, axes = plt.subplots(2, len(chans), figsize=(5.6 * len(chans), 6.0), squeeze=False,
+                             gridspec_kw={"height_ratios": [2.2, 1]}, sharex="col")
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for j, name in enumerate(chans):
+        top, bot = axes[0, j], axes[1, j]
+        for c in (c for c in result.channels if c.name == name):
+            rec, pred = recordings[c.rec], result.predictions[c.rec]
+            u = rec.u_mm
+            tag = f" ({rec.path.name})" if getattr(rec, "path", None) and len(recordings) > 1 else ""
+            if name == "R_N":
+                m = np.isfinite(rec.R_N)
+                top.plot(u[m], rec.R_N[m], ".", ms=3, color="k", alpha=0.6, label="data" + tag)
+                order = np.argsort(u, kind="stable")
+                top.plot(u[order], pred.R[order], "-", color="tab:red", lw=1.6, label="fit" + tag)
+                bot.plot(u[m], (rec.R_N - pred.R)[m] * 1e3, ".", ms=3, color="k")
+                top.set_ylabel("R (N)")
+                bot.set_ylabel("data − fit (mN)")
+                sig = c.sigma * 1e3
+            else:
+                for i, k in enumerate(rec.tracked_nodes):
+                    col = colors[i % len(colors)]
+                    for comp, mk in ((0, "."), (1, "x")):
+                        d = rec.xy[:, k - 1, comp]
+                        m = np.isfinite(d)
+                        disp = d - rec.lattice.X0[k - 1, comp]
+                        top.plot(u[m], disp[m], mk, ms=2.5, color=col, alpha=0.5)
+                        top.plot(u, pred.xy[:, k - 1, comp] - rec.lattice.X0[k - 1, comp], "-", lw=1,
+                                 color=col, label=f"node {k}" if comp == 0 else None)
+                        bot.plot(u[m], (d - pred.xy[:, k - 1, comp])[m], mk, ms=2, color=col, alpha=0.6)
+                top.set_ylabel("node displacement x (•), y (×)  (mm)")
+                bot.set_ylabel("data − fit (mm)")
+                sig = c.sigma
+        bot.axhline(sig, color="0.5", ls="--", lw=0.8)
+        bot.axhline(-sig, color="0.5", ls="--", lw=0.8, label="±σ")
+        bot.set_xlabel("u (mm)")
+        rms = result.rms.get(name)
+        unit = "N" if name == "R_N" else "mm"
+        top.set_title(f"{'force' if name == 'R_N' else 'node positions'}: RMS residual {rms:.3g} {unit}",
+                      fontsize=10)
+        top.legend(fontsize=7, ncol=2 if name != "R_N" else 1)
+        for ax in (top, bot):
+            ax.grid(alpha=0.3)
+    p = result.params
+    txt = ", ".join(f"{k} = {p[k]:.4g} ± {result.stderr.get(k, 0):.2g} {result.units[k]}" for k in result.names)
+    fig.suptitle(f"{title}: {txt}", fontsize=10)
+    fig.tight_layout()
+    return fig

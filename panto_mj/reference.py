@@ -69,7 +69,7 @@ class PathResult:
     @property
     def main_xy(self) -> np.ndarray:
         """(n, n_main, 2) positions of the main nodes, mm, in the shared numbering."""
-        return self.X[:, : self.model.lattice.n_main]
+        return self.model.main_positions(self.X)
 
     @property
     def E(self) -> np.ndarray:
