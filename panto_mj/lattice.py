@@ -53,6 +53,7 @@ class Lattice:
     fibers: tuple = field(init=False, repr=False)
     links: np.ndarray = field(init=False, repr=False)
     link_segment: np.ndarray = field(init=False, repr=False)
+    link_family: np.ndarray = field(init=False, repr=False)
     segments: np.ndarray = field(init=False, repr=False)
     bends: np.ndarray = field(init=False, repr=False)
     bend_links: np.ndarray = field(init=False, repr=False)
@@ -146,8 +147,8 @@ def _build(lat: Lattice):
     pts = [tuple(p * np.array(t, float)) for t in ij]
 
     # fibers: chains of main nodes along the two diagonal families
-    chains = []
-    for d in ((1, 1), (1, -1)):
+    chains, families = [], []
+    for fam, d in enumerate(((1, 1), (1, -1))):
         starts = [t for t in ij if (t[0] - d[0], t[1] - d[1]) not in index]
         for t in starts:
             chain = [t]
@@ -155,9 +156,10 @@ def _build(lat: Lattice):
                 chain.append((chain[-1][0] + d[0], chain[-1][1] + d[1]))
             if len(chain) >= 2:
                 chains.append([index[c] for c in chain])
+                families.append(fam)
 
-    fibers, links, link_seg, segments, bends, bend_links = [], [], [], [], [], []
-    for chain in chains:
+    fibers, links, link_seg, segments, bends, bend_links, link_fam = [], [], [], [], [], [], []
+    for chain, fam in zip(chains, families):
         nodes = [chain[0]]
         for a, b in zip(chain[:-1], chain[1:]):
             segments.append((a, b))
@@ -166,11 +168,10 @@ def _build(lat: Lattice):
                 pts.append(tuple(xa + (xb - xa) * m / nsub))
                 nodes.append(len(pts) - 1)
             nodes.append(b)
-            first = len(links)
             for k in range(nsub):
                 links.append((nodes[-nsub - 1 + k], nodes[-nsub + k]))
                 link_seg.append(len(segments) - 1)
-            del first
+                link_fam.append(fam)
         fibers.append(np.array(nodes))
     links = np.array(links, dtype=int)
     link_of = {(int(a), int(b)): k for k, (a, b) in enumerate(links)}
@@ -225,6 +226,7 @@ def _build(lat: Lattice):
     object.__setattr__(lat, "fibers", tuple(fibers))
     object.__setattr__(lat, "links", links)
     object.__setattr__(lat, "link_segment", np.array(link_seg, dtype=int))
+    object.__setattr__(lat, "link_family", np.array(link_fam, dtype=int))  # 0: +45°, 1: −45°
     object.__setattr__(lat, "segments", np.array(segments, dtype=int))
     object.__setattr__(lat, "bends", np.array(bends, dtype=int))
     object.__setattr__(lat, "bend_links", np.array(bend_links, dtype=int))

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Quadratic", "Cosine", "Polynomial"]
+__all__ = ["Quadratic", "Cosine", "Polynomial", "Huber"]
 
 
 @dataclass(frozen=True)
@@ -57,4 +57,31 @@ class Polynomial:
         e = k * (0.5 * x2 + self.c3 * x2 * x / 3.0 + self.c4 * x2 * x2 / 4.0)
         de = k * (x + self.c3 * x2 + self.c4 * x2 * x)
         d2e = k * (1.0 + 2.0 * self.c3 * x + 3.0 * self.c4 * x2)
+        return e, de, d2e
+
+
+@dataclass(frozen=True)
+class Huber:
+    """Spring in series with a slider (Prandtl element), incremental energy at frozen slip.
+
+    e = ½·k·x² for |x| ≤ x_y, else k·x_y·(|x| − x_y/2): the force k·x saturates
+    at the yield force k·x_y.  ``x`` is measured from the slider's current
+    position; :class:`~panto_mj.dissipative.PrandtlAngle` moves the slider
+    after each converged increment.
+
+    Parameters
+    ----------
+    x_yield : float or array
+        Elastic range x_y (rad for angle springs, mm for axial), > 0.
+    """
+
+    x_yield: object = 1.0
+
+    def terms(self, x, k):
+        xy = np.broadcast_to(np.asarray(self.x_yield, float), np.shape(x))
+        ax = np.abs(x)
+        el = ax <= xy
+        e = np.where(el, 0.5 * k * x * x, k * xy * (ax - 0.5 * xy))
+        de = np.where(el, k * x, k * xy * np.sign(x))
+        d2e = np.where(el, k, 0.0) * np.ones_like(x)
         return e, de, d2e

@@ -45,6 +45,9 @@ class NewtonOptions:
     ----------
     ftol : float
         Converged when max |s| ≤ ftol (units of s: N for the lattice).
+    xtol : float
+        Also converged when a Newton correction is below xtol (mm): the
+        residual is then at round-off (very stiff springs).
     max_iter : int
         Corrector loops allowed per point.
     desired_iter : int
@@ -56,6 +59,7 @@ class NewtonOptions:
     """
 
     ftol: float = 1e-10
+    xtol: float = 1e-12
     max_iter: int = 25
     desired_iter: int = 3
     min_step: float = 1e-8
@@ -141,7 +145,11 @@ def newton(problem, u, lam, opts=NewtonOptions()) -> NewtonResult:
             solve = factorize(K)
         except (RuntimeError, np.linalg.LinAlgError):
             return NewtonResult(u, Status.SINGULAR, it, r, solve)
-        u = u - solve(s)
+        du = solve(s)
+        u = u - du
+        if np.max(np.abs(du)) <= opts.xtol * (1.0 + np.max(np.abs(u))):
+            s, K, d = problem.linearize(u, lam)
+            return NewtonResult(u, Status.CONVERGED, it + 1, _norm(s), solve, K, _dsdl(problem, u, lam, d, s))
     return NewtonResult(u, Status.MAX_ITERATIONS, opts.max_iter, r, solve)
 
 

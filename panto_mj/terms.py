@@ -154,3 +154,48 @@ class Angle:
             H[:, i:i + 2, j:j + 2] -= s
             H[:, j:j + 2, i:i + 2] -= s
         return e, g, H.reshape(len(e), 64)
+
+
+@dataclass
+class Tie:
+    """Linear springs between two points: e = ½·k·|x_j − x_i − d₀|².
+
+    Parameters
+    ----------
+    pairs : (n, 2) int
+        Point indices (i, j).
+    offset : (n, 2) float
+        Rest offset d₀, mm (0 for two layers of one pivot).
+    k : (n,) float
+        Stiffness, N/mm.
+    kind : str
+        Energy channel (e.g. 'p' pivot compliance, 'g' grip compliance).
+    """
+
+    pairs: np.ndarray
+    offset: np.ndarray
+    k: np.ndarray
+    kind: str = "p"
+    owners: np.ndarray | None = None
+
+    @property
+    def coords(self):
+        return _coords(self.pairs)
+
+    def strain(self, X):
+        """Offset change |x_j − x_i − d₀| per element, mm."""
+        d = X[self.pairs[:, 1]] - X[self.pairs[:, 0]] - self.offset
+        return np.hypot(d[:, 0], d[:, 1])
+
+    def evaluate(self, X, hessian=True):
+        d = X[self.pairs[:, 1]] - X[self.pairs[:, 0]] - self.offset
+        e = 0.5 * self.k * (d * d).sum(1)
+        gd = self.k[:, None] * d
+        g = np.concatenate([-gd, gd], axis=1)
+        if not hessian:
+            return e, g, None
+        H = np.zeros((len(e), 4, 4))
+        for c in range(2):
+            H[:, c, c] = H[:, 2 + c, 2 + c] = self.k
+            H[:, c, 2 + c] = H[:, 2 + c, c] = -self.k
+        return e, g, H.reshape(len(e), 16)

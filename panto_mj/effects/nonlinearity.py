@@ -1,0 +1,30 @@
+"""``axial_nonlinearity`` and ``shear_nonlinearity``: spring laws beyond quadratic."""
+from __future__ import annotations
+
+from ..laws import Polynomial
+from ..params import ParamSpec
+from .base import Effect, family, replace_family
+
+
+class AxialNonlinearity(Effect):
+    name = "axial_nonlinearity"
+    doc = ("the axial law stiffens (k2 > 0) or softens (k2 < 0) with stretch: "
+           "force = a·x·(1 + k2·x), x = ℓ − ℓ0 in mm, k2 in 1/mm")
+    params = (ParamSpec("k2_axial", "1/mm", -12.0, 200.0, log=False,
+                        doc="relative change of the axial stiffness per mm of stretch"),)
+
+    def apply(self, model, theta):
+        return replace_family(model, family(model, "a"), law=Polynomial(c3=theta["k2_axial"]))
+
+
+class ShearNonlinearity(Effect):
+    name = "shear_nonlinearity"
+    doc = ("the pivot shear law stiffens at large angles (locking): torque = s·ψ·(1 + κ·ψ²), "
+           "ψ = σ − π/2 in rad, κ in 1/rad²")
+    params = (ParamSpec("kappa_shear", "1/rad²", 1e-3, 1e3, doc="locking coefficient of the pivot shear law"),)
+
+    def apply(self, model, theta):
+        return replace_family(model, family(model, "s"), law=Polynomial(c4=theta["kappa_shear"]))
+
+    def where(self, lattice):
+        return {"nodes": [int(k) + 1 for k in lattice.pivots], "segments": []}

@@ -1,0 +1,26 @@
+"""``pivot_viscosity``: a viscous torque c·dψ/dt on every pivot quadrant angle."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..dissipative import ViscousAngle
+from ..params import ParamSpec
+from .base import Effect, family
+
+
+class PivotViscosity(Effect):
+    name = "pivot_viscosity"
+    doc = ("rate-dependent pivot torsion: a dashpot c (N·mm·s/rad) in parallel with each pivot's "
+           "shear spring; force grows with speed, loops open on unloading, force relaxes in holds")
+    params = (ParamSpec("c_visc", "N·mm·s/rad", 1e-4, 1e4, doc="pivot viscosity per quadrant angle"),)
+    stateful = True
+    needs_time = True
+
+    def apply(self, model, theta):
+        sh = model.families[family(model, "s")]
+        v = ViscousAngle(sh.quads.copy(), np.zeros(len(sh.k)), np.zeros(len(sh.k)), kind="v",
+                         owners=sh.owners, c=np.full(len(sh.k), theta["c_visc"]))
+        return model.replace(families=model.families + [v])
+
+    def where(self, lattice):
+        return {"nodes": [int(k) + 1 for k in lattice.pivots], "segments": []}
