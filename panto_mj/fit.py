@@ -187,7 +187,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     stages["eq16"] = {"young_MPa": young_MPa, "a": k16.a, "b": k16.b, "s": k16.s}
     theta.update({k: v for k, v in (start or {}).items()})
     theta = {k: v for k, v in theta.items() if k not in spec.fixed}
-    if not start or not {"a", "b", "s"} <= set(start):
+    if {"a", "b", "s"} <= set(theta) and not (start and {"a", "b", "s"} <= set(start)):
         scale = _y_scale(recs, predict_all(theta))
         if scale is not None:
             for k in ("a", "b", "s"):
@@ -232,7 +232,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         J = np.empty((len(r0), len(x)))
         warm = base
         for j in range(len(x)):
-            h = 1e-6 * max(1.0, abs(x[j]))
+            h = 1e-4 * max(1.0, abs(x[j]))     # well above the solver tolerance's noise
             xp = x.copy()
             xp[j] += h
             J[:, j] = (resid(xp, predict_all(th_of(xp), warm)) - r0) / h
@@ -291,6 +291,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
 
 
 def _default(p):
+    if p.start is not None:
+        return float(p.start)
     return float(np.sqrt(p.lower * p.upper)) if p.log else 0.5 * (p.lower + p.upper)
 
 

@@ -34,6 +34,8 @@ class ParamSpec:
         Fit log(value) (positive parameters spanning decades) or the value.
     doc : str
         One line for reports.
+    start : float, optional
+        Where a fit starts (default: geometric or arithmetic middle of the bounds).
     """
 
     name: str
@@ -42,6 +44,7 @@ class ParamSpec:
     upper: float
     log: bool = True
     doc: str = ""
+    start: float | None = None
 
     def to_x(self, v):
         return np.log(v) if self.log else float(v)

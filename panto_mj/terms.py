@@ -86,12 +86,17 @@ class Axial:
 
 
 def _dtheta(e):
-    """Gradient and Hessian of the polar angle of vectors e (n, 2)."""
-    r2 = e[:, 0] ** 2 + e[:, 1] ** 2
-    g = np.stack([-e[:, 1], e[:, 0]], axis=1) / r2[:, None]
-    xy = 2 * e[:, 0] * e[:, 1] / r2**2
-    d = (e[:, 1] ** 2 - e[:, 0] ** 2) / r2**2
-    M = np.stack([np.stack([xy, d], 1), np.stack([d, -xy], 1)], 1)
+    """Gradient g (n, 2) and Hessian M (n, 2, 2) of the polar angle of vectors e (n, 2)."""
+    ex, ey = e[:, 0], e[:, 1]
+    r2 = ex * ex + ey * ey
+    g = np.empty_like(e)
+    g[:, 0] = -ey / r2
+    g[:, 1] = ex / r2
+    r4 = r2 * r2
+    M = np.empty((len(e), 2, 2))
+    M[:, 0, 0] = 2 * ex * ey / r4
+    M[:, 1, 1] = -M[:, 0, 0]
+    M[:, 0, 1] = M[:, 1, 0] = (ey * ey - ex * ex) / r4
     return g, M
 
 
@@ -141,18 +146,22 @@ class Angle:
         e, de, d2e = self.law.terms(x, self.k)
         g1, M1 = _dtheta(e1)
         g2, M2 = _dtheta(e2)
-        G = np.concatenate([g1, -g1, -g2, g2], axis=1)  # dΔ/d(x_a, x_b, x_c, x_d)
+        G = np.empty((len(e), 8))                       # dΔ/d(x_a, x_b, x_c, x_d)
+        G[:, 0:2], G[:, 2:4], G[:, 4:6], G[:, 6:8] = g1, -g1, -g2, g2
         g = de[:, None] * G
         if not hessian:
             return e, g, None
-        H = d2e[:, None, None] * G[:, :, None] * G[:, None, :]
-        for blk, M in ((0, -M1), (2, M2)):
-            s = de[:, None, None] * M
-            i, j = 2 * blk, 2 * blk + 2
-            H[:, i:i + 2, i:i + 2] += s
-            H[:, j:j + 2, j:j + 2] += s
-            H[:, i:i + 2, j:j + 2] -= s
-            H[:, j:j + 2, i:i + 2] -= s
+        H = (d2e[:, None, None] * G[:, :, None]) * G[:, None, :]
+        S1 = de[:, None, None] * M1
+        S2 = de[:, None, None] * M2
+        H[:, 0:2, 0:2] -= S1
+        H[:, 2:4, 2:4] -= S1
+        H[:, 0:2, 2:4] += S1
+        H[:, 2:4, 0:2] += S1
+        H[:, 4:6, 4:6] += S2
+        H[:, 6:8, 6:8] += S2
+        H[:, 4:6, 6:8] -= S2
+        H[:, 6:8, 4:6] -= S2
         return e, g, H.reshape(len(e), 64)
 
 

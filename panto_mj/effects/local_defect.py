@@ -20,7 +20,7 @@ class LocalDefect(Effect):
     """
 
     name = "local_defect"
-    params = (ParamSpec("defect_factor", "–", 0.02, 50.0, doc="stiffness factor at the defect (1 = sound)"),)
+    params = (ParamSpec("defect_factor", "–", 0.02, 50.0, doc="stiffness factor at the defect (1 = sound)", start=0.7),)
 
     def __init__(self, pivot=None, segment=None):
         if (pivot is None) == (segment is None):

@@ -14,7 +14,7 @@ class PivotFriction(Effect):
     name = "pivot_friction"
     doc = ("dry friction in the pivots: a friction torque τ_f (N·mm) resists each quadrant angle's "
            "motion once it slips; rate-independent hysteresis, stuck states hold force in holds")
-    params = (ParamSpec("tau_f", "N·mm", 1e-5, 10.0, doc="friction torque per quadrant angle"),)
+    params = (ParamSpec("tau_f", "N·mm", 1e-5, 10.0, doc="friction torque per quadrant angle", start=0.005),)
     stateful = True
 
     def apply(self, model, theta):
