@@ -158,3 +158,99 @@ def fit_figure(result, recordings, title="fit"):
     fig.suptitle(f"{title}: {txt}", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def diagnosis_figure(diag):
+    """Data, base fit and improved fit with normalised residuals (force; positions when recorded)."""
+    recs, base, imp = diag.recordings, diag.base, diag.improved
+    has_xy = any(r.xy is not None for r in recs) and "xy_mm" in base.sigma
+    ncol = 2 if has_xy else 1
+    fig, axes = plt.subplots(2, ncol, figsize=(6.0 * ncol, 6.4), squeeze=False, sharex="col",
+                             gridspec_kw={"height_ratios": [2, 1.3]})
+    label_imp = f"with {diag.report['effect']['label']}" if imp is not None else None
+    for i, rec in enumerate(recs):
+        u = rec.u_mm
+        pb = base.predictions[i]
+        ax, rx = axes[0, 0], axes[1, 0]
+        ax.plot(u, rec.R_N, ".", ms=2.5, color="k", alpha=0.5, label="data" if i == 0 else None)
+        ax.plot(u, pb.R, "-", color="tab:blue", lw=1.3, label="base fit" if i == 0 else None)
+        rx.plot(u, (rec.R_N - pb.R) / base.sigma["R_N"], ".", ms=2.5, color="tab:blue", alpha=0.6,
+                label="base" if i == 0 else None)
+        if imp is not None:
+            pi = imp.predictions[i]
+            ax.plot(u, pi.R, "-", color="tab:red", lw=1.3, label=label_imp if i == 0 else None)
+            rx.plot(u, (rec.R_N - pi.R) / imp.sigma["R_N"], ".", ms=2.5, color="tab:red", alpha=0.6,
+                    label="improved" if i == 0 else None)
+        if has_xy and rec.xy is not None:
+            ax2, rx2 = axes[0, 1], axes[1, 1]
+            nodes = np.array(rec.tracked_nodes) - 1
+            for res, col, lab in ((base, "tab:blue", "base"), (imp, "tab:red", "improved")):
+                if res is None:
+                    continue
+                d = (rec.xy[:, nodes] - res.predictions[i].xy[:, nodes]) / res.sigma["xy_mm"]
+                rms = np.sqrt(np.nanmean(d.reshape(len(u), -1) ** 2, axis=1))
+                rx2.plot(u, rms, ".", ms=2.5, color=col, alpha=0.6, label=lab if i == 0 else None)
+            k = nodes[np.argmax(np.nanmax(np.abs(rec.xy[:, nodes, 0] - rec.lattice.X0[nodes, 0]), axis=0))]
+            ax2.plot(u, rec.xy[:, k, 0] - rec.lattice.X0[k, 0], ".", ms=2.5, color="k", alpha=0.5,
+                     label=f"data, node {k + 1} x" if i == 0 else None)
+            ax2.plot(u, pb.xy[:, k, 0] - rec.lattice.X0[k, 0], "-", color="tab:blue", lw=1.2)
+            if imp is not None:
+                ax2.plot(u, imp.predictions[i].xy[:, k, 0] - rec.lattice.X0[k, 0], "-", color="tab:red", lw=1.2)
+            ax2.set_ylabel("displacement (mm)")
+            rx2.set_ylabel("position residual RMS / σ")
+            rx2.axhline(1, color="0.5", ls="--", lw=0.8)
+            rx2.set_xlabel("u (mm)")
+            ax2.legend(fontsize=7)
+    axes[0, 0].set_ylabel("R (N)")
+    axes[1, 0].set_ylabel("(data − model) / σ")
+    axes[1, 0].set_xlabel("u (mm)")
+    for a in (-3, 3):
+        axes[1, 0].axhline(a, color="0.5", ls="--", lw=0.8)
+    for ax in axes.ravel():
+        ax.grid(alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    rep = diag.report
+    fig.suptitle(f"verdict: {rep['verdict']}   base χ²/dof {rep['base_fit']['chi2_dof']:.2f}" +
+                 (f" → improved {rep['improved_fit']['chi2_dof']:.2f}" if rep.get("improved_fit") else ""),
+                 fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def residual_map_figure(diag):
+    """Per-node χ²/dof of the position residuals on the lattice, before and after (None without positions)."""
+    from .diagnose import locate
+    recs = diag.recordings
+    if not any(r.xy is not None for r in recs) or "xy_mm" not in diag.base.sigma:
+        return None
+    fits = [("base fit", diag.base)] + ([("improved fit", diag.improved)] if diag.improved is not None else [])
+    fig, axes = plt.subplots(1, len(fits), figsize=(6.4 * len(fits), 3.8), squeeze=False)
+    lat = recs[0].lattice
+    i = int(np.argmax(np.abs(recs[0].u_mm)))
+    vals_all = []
+    for _, res in fits:
+        loc = locate(recs, res)
+        v = np.full(lat.n_main, np.nan)
+        for k, t in loc["per_node"].items():
+            v[k - 1] = t["chi2_dof"]
+        vals_all.append(v)
+    vmax = max(3.0, float(np.nanmax(np.concatenate(vals_all))))
+    from matplotlib.colors import LogNorm
+    for ax, (title, res), v in zip(axes[0], fits, vals_all):
+        pred = res.predictions[0]
+        pts = lat.X0.copy()
+        pts[: lat.n_main] = pred.xy[i]
+        seg = pts[lat.segments]
+        ax.add_collection(LineCollection(seg, colors="0.6", linewidths=1.5))
+        m = np.isfinite(v)
+        sc = ax.scatter(pts[: lat.n_main][m, 0], pts[: lat.n_main][m, 1], c=v[m], cmap="magma_r", s=70,
+                        norm=LogNorm(0.5, vmax), edgecolors="k", linewidths=0.5, zorder=3)
+        for k in np.flatnonzero(m):
+            ax.annotate(str(k + 1), pts[k], fontsize=6, xytext=(4, 4), textcoords="offset points")
+        ax.set_aspect("equal")
+        ax.autoscale_view()
+        ax.set_title(f"{title}: position χ²/dof per node (u = {recs[0].u_mm[i]:.1f} mm)", fontsize=9)
+        fig.colorbar(sc, ax=ax, shrink=0.8, label="χ²/dof", format="%.3g")
+    fig.tight_layout()
+    return fig

@@ -139,7 +139,8 @@ def solve_path(model: Model, points: int = 20, method: str = "riks", lam_end: fl
         out = _collect(model, tr.u, tr.lam, [s.iterations for s in tr.log],
                        [s.residual for s in tr.log], tr.status, tr.message, method, tr)
     else:
-        dl = float(np.min(np.diff(lams))) if len(lams) > 1 else lam_end
+        span = float(lams[-1] - lams[0]) if len(lams) > 1 else lam_end
+        dl = max(float(np.min(np.diff(lams))), span / 200) if len(lams) > 1 else lam_end
         tr = riks_path(model, dl, lam_end=float(lams[-1]), max_steps=50 * len(lams) + 100, opts=opts)
         us, its, res, done = [], [], [], []
         tl = np.array(tr.lam)

@@ -42,7 +42,7 @@ def test_bad_input_exits_2_with_a_message(argv, word, capsys, tmp_path, monkeypa
 
 def test_paper_main_job(tmp_path, capsys):
     out = tmp_path / "paper"
-    assert main(["paper", "--out", str(out), "--points", "20"]) == 0
+    assert main(["paper", "--out", str(out), "--points", "20", "--skip", "render,diagnose"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     best = summary["reference"]["best_fit"]
     np.testing.assert_allclose(best["R_lam1_N"], 0.407395, rtol=2e-6)

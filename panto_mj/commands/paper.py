@@ -61,7 +61,57 @@ def stage_reference(out: Path, ctx: dict) -> list[str]:
     return [str(w) for w in wrote]
 
 
-STAGES = [("reference", stage_reference)]
+def stage_fit(out: Path, ctx: dict) -> list[str]:
+    """Identification of a, b, s on the shipped paper-like recording (truth 6.5, 2.0, 2.2)."""
+    from ..datafiles import data_dir
+    from ..fit import fit
+    from ..plots import fit_figure, save
+    from ..recording import read_recording
+    rec = read_recording(data_dir() / "paper_like")
+    res = fit([rec])
+    dump = res.to_json()
+    dump["recording"] = str(rec.path)
+    (out / "fit.json").write_text(json.dumps(dump, indent=2) + "\n")
+    png = save(fit_figure(res, [rec], title="paper-like recording"), out / "fit.png")
+    truth = {"a": BEST_FIT.a, "b": BEST_FIT.b, "s": BEST_FIT.s}
+    print(f"identification on {rec.path.name} (force + pivot positions, σ 0.002 N / 0.05 mm): "
+          f"{res.n_solves} forward solves, {res.seconds:.1f} s, χ²/dof {res.chi2_dof:.3f}")
+    print_table(["param", "true", "estimate", "std. error", "error/σ", "unit"],
+                [(k, truth[k], res.params[k], res.stderr[k], (res.params[k] - truth[k]) / res.stderr[k],
+                  res.units[k]) for k in ("a", "b", "s")],
+                ["{}", "{:.4g}", "{:.4g}", "{:.2g}", "{:+.1f}", "{}"])
+    ctx["summary"]["fit"] = {"params": res.params, "stderr": res.stderr, "truth": truth,
+                             "chi2_dof": res.chi2_dof, "seconds": res.seconds}
+    return [str(out / "fit.json"), str(png)]
+
+
+def stage_render(out: Path, ctx: dict) -> list[str]:
+    """The rendered deformation history of the best-fit path (Fig. 15 analogue)."""
+    from ..render import paper_stage
+    return [str(w) for w in (paper_stage(out, ctx) or [])]
+
+
+def stage_diagnose(out: Path, ctx: dict) -> list[str]:
+    """One blind diagnosis of a concealed recording, with its plots and the improved MJCF."""
+    from ..datafiles import data_dir
+    from ..diagnose import diagnose
+    from ..recording import read_recording
+    from .diagnose import write_outputs
+    rec = read_recording(data_dir() / "concealed" / "rec_10")
+    diag = diagnose([rec])
+    d = out / "diagnosis"
+    d.mkdir(exist_ok=True)
+    wrote = write_outputs(diag, d, None)
+    (d / "report.json").write_text(json.dumps(diag.report, indent=2, default=str) + "\n")
+    print(f"diagnosis of concealed {rec.path.name}: verdict {diag.report['verdict']} ({diag.seconds:.0f} s)")
+    print(diag.report["explanation"])
+    ctx["summary"]["diagnosis"] = {"recording": rec.path.name, "verdict": diag.report["verdict"],
+                                   "seconds": diag.seconds}
+    return wrote + [str(d / "report.json")]
+
+
+STAGES = [("reference", stage_reference), ("fit", stage_fit), ("render", stage_render),
+          ("diagnose", stage_diagnose)]
 
 
 def run(args) -> int:

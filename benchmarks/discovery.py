@@ -1,0 +1,74 @@
+"""Blind discovery on the concealed recordings: confusion matrix, accuracy, parameter errors.
+
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json]
+
+Runs ``diagnose`` on every recording of data/concealed/ without looking at
+the answer key, then compares with tests/concealed_key.json.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from panto_mj.diagnose import diagnose  # noqa: E402
+from panto_mj.recording import read_recording  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--only", default="", help="comma-separated recording names")
+    ap.add_argument("--json", default=None, help="write per-recording results here")
+    ap.add_argument("--jobs", type=int, default=None)
+    args = ap.parse_args()
+    recs = sorted(p.with_suffix("") for p in (ROOT / "data" / "concealed").glob("rec_*.csv"))
+    if args.only:
+        keep = set(args.only.split(","))
+        recs = [r for r in recs if r.name in keep]
+    results = {}
+    for path in recs:                       # blind: the key is read only after every diagnosis
+        t0 = time.perf_counter()
+        d = diagnose([read_recording(path)], jobs=args.jobs)
+        results[path.name] = {"verdict": d.report["verdict"], "seconds": time.perf_counter() - t0,
+                              "effect": d.report["effect"], "improved_fit": d.report["improved_fit"],
+                              "base_fit": d.report["base_fit"], "located": d.report["located"]}
+        print(f"  {path.name}: {d.report['verdict']} ({results[path.name]['seconds']:.0f} s)", file=sys.stderr,
+              flush=True)
+    key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
+    names = sorted({key[n]["verdict"] for n in results} | {r["verdict"] for r in results.values()})
+    conf = {t: {p: 0 for p in names} for t in names}
+    for n, r in results.items():
+        conf[key[n]["verdict"]][r["verdict"]] += 1
+    w = max(len(x) for x in names)
+    print("confusion matrix (rows: truth, columns: verdict)")
+    print(" " * (w + 1) + " ".join(f"{p[:6]:>6}" for p in names))
+    for t in names:
+        print(f"{t:>{w}} " + " ".join(f"{conf[t][p]:>6}" for p in names))
+    right = [n for n, r in results.items() if r["verdict"] == key[n]["verdict"]]
+    nones = [n for n in results if key[n]["verdict"] == "none"]
+    false = [n for n in nones if results[n]["verdict"] != "none"]
+    print(f"\naccuracy {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
+          f"false discoveries on none cases: {len(false)}/{len(nones)}")
+    print(f"\n{'recording':>10} {'truth':>20} {'verdict':>20} {'param':>14} {'true':>8} {'found':>9} "
+          f"{'err %':>6} {'chi2/dof':>8} {'s':>5}")
+    for n in sorted(results):
+        r, k = results[n], key[n]
+        chi = (r["improved_fit"] or r["base_fit"])["chi2_dof"]
+        rows = list(k["parameters"].items()) or [("-", None)]
+        for pname, true in rows:
+            found = (r["effect"] or {}).get("parameters", {}).get(pname) if r["verdict"] == k["verdict"] else None
+            err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
+            print(f"{n:>10} {k['verdict']:>20} {r['verdict']:>20} {pname:>14} "
+                  f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
+                  f"{err} {chi:8.3f} {r['seconds']:5.0f}")
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+if __name__ == "__main__":
+    main()
