@@ -28,6 +28,7 @@ def _examples():
 
 @pytest.mark.parametrize("cmd,shown", _examples(), ids=[c for c, _ in _examples()])
 def test_readme_example(cmd, shown, tmp_path, monkeypatch, capsys):
+    (tmp_path / "data").symlink_to(README.parent / "data")      # the README runs from the checkout
     monkeypatch.chdir(tmp_path)
     rc = main(shlex.split(cmd)[1:])
     cap = capsys.readouterr()
@@ -35,4 +36,8 @@ def test_readme_example(cmd, shown, tmp_path, monkeypatch, capsys):
     is_error = any("error:" in s for s in shown)
     assert (rc != 0) == is_error
     for line in shown:           # every line the README shows is printed (numbers included)
+        if "⋯" in line:          # an elided part (a time): the rest of the line must match
+            head = line.split("⋯")[0].strip()
+            assert any(p.strip().startswith(head) for p in printed), f"README line not printed: {line!r}"
+            continue
         assert line.strip() in [p.strip() for p in printed], f"README line not printed: {line!r}"
