@@ -64,6 +64,9 @@ def main():
         k = np.polyfit(np.log([r["dofs"] for r in newt]), np.log([r["s_per_loop"] for r in newt]), 1)[0]
         print(f"\ncost per Newton loop grows like N^{k:.2f} over {newt[0]['dofs']}..{newt[-1]['dofs']} dofs "
               "(target: ≤ N^1.3)")
+        a, b = newt[-2], newt[-1]
+        k2 = np.log(b["s_per_loop"] / a["s_per_loop"]) / np.log(b["dofs"] / a["dofs"])
+        print(f"between the two largest ({a['dofs']} and {b['dofs']} dofs): N^{k2:.2f}")
 
 
 if __name__ == "__main__":

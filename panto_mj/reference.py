@@ -14,7 +14,7 @@ import numpy as np
 
 from .errors import InputError
 from .model import Model
-from .solvers import NewtonOptions, Status, Trace, newton, newton_path, riks_path
+from .solvers import LinearSolver, NewtonOptions, Status, Trace, newton, newton_path, riks_path
 
 __all__ = ["PathResult", "solve_path", "SolveError"]
 
@@ -134,14 +134,15 @@ def solve_path(model: Model, points: int = 20, method: str = "riks", lam_end: fl
             raise InputError(f"points = {points!r}: need an integer ≥ 1")
         lams = np.linspace(0.0, lam_end, points + 1)
     lams = np.asarray(lams, float)
+    ls = LinearSolver()
     if method == "newton":
-        tr = newton_path(model, lams, opts=opts)
+        tr = newton_path(model, lams, opts=opts, linsolve=ls)
         out = _collect(model, tr.u, tr.lam, [s.iterations for s in tr.log],
                        [s.residual for s in tr.log], tr.status, tr.message, method, tr)
     else:
         span = float(lams[-1] - lams[0]) if len(lams) > 1 else lam_end
         dl = max(float(np.min(np.diff(lams))), span / 200) if len(lams) > 1 else lam_end
-        tr = riks_path(model, dl, lam_end=float(lams[-1]), max_steps=50 * len(lams) + 100, opts=opts)
+        tr = riks_path(model, dl, lam_end=float(lams[-1]), max_steps=50 * len(lams) + 100, opts=opts, linsolve=ls)
         us, its, res, done = [], [], [], []
         tl = np.array(tr.lam)
         for target in lams:
@@ -155,7 +156,7 @@ def solve_path(model: Model, points: int = 20, method: str = "riks", lam_end: fl
             else:  # interpolate (or extrapolate over the corrector's drift at the end)
                 w = (target - tl[i]) / (tl[i + 1] - tl[i])
                 u0, n0 = (1 - w) * tr.u[i] + w * tr.u[i + 1], None
-            r = newton(model, u0, target, opts) if n0 is None else None
+            r = newton(model, u0, target, opts, ls) if n0 is None else None
             if r is not None and r.status is not Status.CONVERGED:
                 tr.status, tr.message = r.status, f"could not place the output point λ = {target:g} ({r.status.value})"
                 break

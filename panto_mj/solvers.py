@@ -24,7 +24,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spl
 
 __all__ = ["Status", "Step", "Trace", "NewtonOptions", "NewtonResult", "newton", "newton_path", "riks_path",
-           "factorize"]
+           "factorize", "LinearSolver"]
 
 
 class Status(enum.Enum):
@@ -105,6 +105,47 @@ def factorize(K):
     return lambda b: sla.lu_solve(lu, b, check_finite=False)
 
 
+class LinearSolver:
+    """K·x = b along a path, cheaply.
+
+    Small systems are factorised every time.  Large sparse ones (≥
+    ``lagged_above`` unknowns) are solved by conjugate gradients
+    preconditioned with the *last* factorisation — the tangent changes
+    little between Newton loops and path points — and refactorised only
+    when CG needs more than ``max_cg`` iterations (or K is not positive
+    definite).  ``n_factor`` and ``n_cg`` count the work done.
+    """
+
+    def __init__(self, lagged_above=4000, max_cg=30, rtol=1e-7):
+        self.lagged_above, self.max_cg, self.rtol = lagged_above, max_cg, rtol
+        self.prec = None
+        self.n_factor = 0
+        self.n_cg = 0
+
+    def _factor(self, K):
+        self.prec = factorize(K)
+        self.n_factor += 1
+        return self.prec
+
+    def __call__(self, K):
+        if not sp.issparse(K) or K.shape[0] < self.lagged_above:
+            self.n_factor += 1
+            return factorize(K)
+        if self.prec is None:
+            return self._factor(K)
+        M = spl.LinearOperator(K.shape, matvec=self.prec, dtype=float)
+
+        def solve(b):
+            count = [0]
+            x, info = spl.cg(K, b, M=M, rtol=self.rtol, atol=0.0, maxiter=self.max_cg,
+                             callback=lambda _: count.__setitem__(0, count[0] + 1))
+            self.n_cg += count[0]
+            if info != 0 or not np.all(np.isfinite(x)):
+                return self._factor(K)(b)
+            return x
+        return solve
+
+
 def _dsdl(problem, u, lam, dsdl, s, h=1e-7):
     if dsdl is not None:
         return dsdl
@@ -128,9 +169,10 @@ class NewtonResult:
     dsdl: np.ndarray | None = None
 
 
-def newton(problem, u, lam, opts=NewtonOptions()) -> NewtonResult:
+def newton(problem, u, lam, opts=NewtonOptions(), linsolve=None) -> NewtonResult:
     """Newton's scheme at fixed λ (Eq. 7): u ← u − K⁻¹ s(u, λū) until max |s| ≤ ftol."""
     u = np.array(u, float)
+    linsolve = linsolve or factorize
     solve = None
     for it in range(opts.max_iter + 1):
         s, K, d = problem.linearize(u, lam)
@@ -142,7 +184,7 @@ def newton(problem, u, lam, opts=NewtonOptions()) -> NewtonResult:
         if it == opts.max_iter:
             break
         try:
-            solve = factorize(K)
+            solve = linsolve(K)
         except (RuntimeError, np.linalg.LinAlgError):
             return NewtonResult(u, Status.SINGULAR, it, r, solve)
         du = solve(s)
@@ -153,7 +195,7 @@ def newton(problem, u, lam, opts=NewtonOptions()) -> NewtonResult:
     return NewtonResult(u, Status.MAX_ITERATIONS, opts.max_iter, r, solve)
 
 
-def newton_path(problem, lams, u0=None, opts=NewtonOptions(), tangent_predictor=True):
+def newton_path(problem, lams, u0=None, opts=NewtonOptions(), tangent_predictor=True, linsolve=None):
     """Displacement- or load-controlled path: Newton at each λ of ``lams`` (Eq. 7).
 
     Each point starts from the tangent prediction u − K⁻¹(∂s/∂λ)Δλ (K from the
@@ -163,8 +205,9 @@ def newton_path(problem, lams, u0=None, opts=NewtonOptions(), tangent_predictor=
     says why.
     """
     u = np.zeros(problem.n) if u0 is None else np.array(u0, float)
+    linsolve = linsolve or LinearSolver()
     tr = Trace()
-    res = newton(problem, u, float(lams[0]), opts)
+    res = newton(problem, u, float(lams[0]), opts, linsolve)
     if res.status is not Status.CONVERGED:
         tr.status = res.status
         tr.message = f"no equilibrium at the first point λ = {lams[0]:g} ({res.status.value}, |s| = {res.residual:.3g})"
@@ -178,11 +221,11 @@ def newton_path(problem, lams, u0=None, opts=NewtonOptions(), tangent_predictor=
                 up = res.u
                 if tangent_predictor:
                     try:
-                        solve = res.solve or factorize(res.K)
+                        solve = res.solve or linsolve(res.K)
                         up = res.u - solve(res.dsdl) * dl
                     except (RuntimeError, np.linalg.LinAlgError):
                         up = res.u
-                new = newton(problem, up, lam + dl, opts)
+                new = newton(problem, up, lam + dl, opts, linsolve)
                 if new.status is Status.CONVERGED:
                     res, lam = new, lam + dl
                     tr.add(res.u, lam, res.iterations, res.residual)
@@ -204,7 +247,7 @@ def _step_factor(n_needed, opts):
 
 
 def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
-              opts=NewtonOptions(), stop=None):
+              opts=NewtonOptions(), stop=None, linsolve=None):
     """Riks-type arc-length continuation with the orthogonal corrector (Eqs. 8–15).
 
     The extrapolation (Δλ, Δu) is Eq. 14 with the step factor m of Eq. 15
@@ -225,8 +268,9 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
         displacement limit in load control).
     """
     u = np.zeros(problem.n) if u0 is None else np.array(u0, float)
+    linsolve = linsolve or LinearSolver()
     tr = Trace()
-    res = newton(problem, u, lam0, opts)
+    res = newton(problem, u, lam0, opts, linsolve)
     if res.status is not Status.CONVERGED:
         tr.status, tr.message = res.status, f"no equilibrium at λ = {lam0:g} ({res.status.value})"
         return tr
@@ -239,7 +283,7 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
         if prev is None:
             s, K, d = problem.linearize(u, lam)
             try:
-                du_p = -factorize(K)(_dsdl(problem, u, lam, d, s)) * dlam0 * scale
+                du_p = -linsolve(K)(_dsdl(problem, u, lam, d, s)) * dlam0 * scale
             except (RuntimeError, np.linalg.LinAlgError):
                 tr.status, tr.message = Status.SINGULAR, f"singular tangent at the start λ = {lam:g}"
                 return tr
@@ -249,7 +293,7 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
         if lam_end is not None and (lam - lam_end) * (lam + dl_p - lam_end) < 0:
             f = (lam_end - lam) / dl_p
             dl_p, du_p = dl_p * f, du_p * f
-        res = _riks_correct(problem, u, lam, du_p, dl_p, opts)
+        res = _riks_correct(problem, u, lam, du_p, dl_p, opts, linsolve)
         if res is None:
             scale *= 0.5
             if abs(dl_p) * 0.5 < opts.min_step and np.max(np.abs(du_p)) * 0.5 < opts.min_step:
@@ -278,7 +322,7 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
     return tr
 
 
-def _riks_correct(problem, u1, lam1, du_p, dl_p, opts):
+def _riks_correct(problem, u1, lam1, du_p, dl_p, opts, linsolve=factorize):
     """Corrector loops of Eqs. 9 and 13 from the extrapolation (Δu, Δλ)."""
     u, lam = u1 + du_p, lam1 + dl_p
     for it in range(opts.max_iter + 1):
@@ -294,7 +338,7 @@ def _riks_correct(problem, u1, lam1, du_p, dl_p, opts):
         den = du_p @ ds
         lam_dot = -(du_p @ s) / den if den != 0 else 0.0                          # Eq. 13
         try:
-            solve = factorize(K)
+            solve = linsolve(K)
         except (RuntimeError, np.linalg.LinAlgError):
             return None
         u = u - solve(problem.residual(u, lam + lam_dot))                         # Eq. 9
