@@ -133,7 +133,8 @@ def _pred_values(ch, pred):
 
 
 def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: dict | None = None,
-        young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None) -> FitResult:
+        young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None,
+        forward=Forward) -> FitResult:
     """Fit the parameters of ``spec`` to one or more recordings of one specimen.
 
     Parameters
@@ -152,6 +153,10 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         Largest number of least-squares iterations.
     progress : callable, optional
         ``progress(text)`` called once per function evaluation.
+    forward : class
+        Forward model, ``forward(recording, spec)`` with ``predict(theta, warm)``:
+        :class:`panto_mj.forward.Forward` (the reference solver, default) or
+        the MuJoCo twin's (:mod:`panto_mj.mujoco_forward`).
     """
     t0 = time.perf_counter()
     recs = list(recordings)
@@ -172,7 +177,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     if not chans:
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
-    fwds = [Forward(r, spec) for r in recs]
+    fwds = [forward(r, spec) for r in recs]
     counter = {"solves": 0}
     stages = {}
 

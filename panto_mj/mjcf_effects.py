@@ -1,7 +1,6 @@
 """MJCF of a model with effects (the improved model of a diagnosis)."""
 from __future__ import annotations
 
-from .errors import InputError
 
 
 def write_improved_model(diag, path):
@@ -9,10 +8,4 @@ def write_improved_model(diag, path):
     from . import mjcf
     res = diag.improved or diag.base
     model = res.spec.build(res.params)
-    if not hasattr(mjcf, "model_to_spec"):
-        raise InputError("this build of panto_mj cannot export MJCF yet (panto_mj.mjcf.model_to_spec missing)")
-    spec = mjcf.model_to_spec(model)
-    xml = spec.to_xml()
-    with open(path, "w") as fh:
-        fh.write(xml)
-    return path
+    return mjcf.write_model(mjcf.model_to_spec(model), path)

@@ -28,12 +28,12 @@ def add_arguments(p):
 def run(args) -> int:
     channels = [c.strip() for c in args.channels.split(",") if c.strip()]
     recs = [read_recording(r) for r in args.recordings]
-    spec = None
+    kw = {}
     if args.model == "mujoco":
-        from ..mujoco_forward import mujoco_spec
-        spec = mujoco_spec(recs)
+        from ..mujoco_forward import MujocoForward
+        kw["forward"] = MujocoForward
     progress = None if args.quiet else (lambda t: print("  " + t, file=sys.stderr, flush=True))
-    res = fit(recs, spec, channels=channels, young_MPa=args.young, progress=progress)
+    res = fit(recs, None, channels=channels, young_MPa=args.young, progress=progress, **kw)
     out = res.to_json()
     out["recordings"] = [str(r.path) for r in recs]
     out["model"] = args.model
