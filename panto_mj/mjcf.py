@@ -36,8 +36,24 @@ k₁x²/2 + k₂x³/3 + k₃x⁴/4; checked by experiment): quadratic → (k, 0,
 cosine law k(1 − cos x) → (k, 0, −k/6), its Taylor expansion to x⁴ (energy
 error ≤ k·x⁶/720 per joint; 4e-6 of R on the paper specimen).
 ``mj_energyPos`` is then the model's energy (:func:`energy_check`).
-Anything else (another law, a dissipative family, points added by a
-modifier) raises :class:`MjcfError` naming the family.
+
+Effects (:mod:`panto_mj.effects`).  :class:`~panto_mj.laws.Exponential`
+k(e^{cx} − 1 − cx)/c² → (k, k·c/2, k·c²/6), its Taylor series to x⁴ (energy
+error k·c³x⁵/120 + O(x⁶) per element).  Grip compliance (a
+:class:`~panto_mj.terms.Tie` from the machine's point to the right grip):
+the actuated slide ``grip_x`` moves a body ``grip_machine`` and the grip
+body rides on it through a second x-slide named after the tie (``g<f>_0``,
+stiffness k_g).  Pivot viscosity (:class:`~panto_mj.dissipative.ViscousAngle`)
+and pivot friction (:class:`~panto_mj.dissipative.PrandtlAngle` in parallel,
+kind 'f') become fixed tendons ``v<f>_<e>`` / ``f<f>_<e>`` over the same
+hinges as the pivot spring, with ``damping`` c or ``frictionloss`` τ_f = k·x_y
+and no stiffness (MuJoCo's frictionloss is a regularised dry friction,
+without the reference's stick spring; its damping acts on the velocity where
+the reference takes backward-Euler increments).  Not expressible, raising
+:class:`MjcfError` with what would be needed: plasticity (PrandtlAngle as the
+pivot spring: MuJoCo 4.0.1's ``springyield`` flows at a yield that depends on
+the time step and damping, measured), pivot compliance (layer points on
+their own bodies), any other law or family.
 
 Mapping.  Every spring carrier (joint or tendon) is named after its element,
 ``<kind><family>_<element>`` (``a0_12`` axial element 12 of family 0,
@@ -63,9 +79,10 @@ import mujoco
 import numpy as np
 
 from .lattice import Lattice, LatticeError
-from .laws import Cosine, Polynomial, Quadratic
+from .dissipative import PrandtlAngle, ViscousAngle
+from .laws import Cosine, Exponential, Polynomial, Quadratic
 from .model import Model, Stiffness, build_model
-from .terms import Angle, Axial
+from .terms import Angle, Axial, Tie
 
 __all__ = ["LAYOUTS", "MjcfError", "VisualOptions", "Dynamics", "model_to_spec", "generate", "write_model",
            "write_scene", "to_xml", "read_twin", "Twin", "qpos_from_positions", "energy_check",
@@ -268,16 +285,26 @@ class _Plan:
         self.copies: dict[int, list] = {}          # point -> [(kind, index)], kind 'body'|'site'
         self.link_carrier = -np.ones(len(lat.links), int)
         self.link_slide: dict[int, str] = {}
-        self.site_points: dict[int, list] = {0: [], 1: []}  # grip body index -> points
         self.hinges: list[list] = []               # per body: hinge joint names from the world
         left, right = set(lat.left_grip.tolist()), set(lat.right_grip.tolist())
-        self.grip_of = {p: 0 for p in left} | {p: 1 for p in right}
+        self.grip_tie = _grip_tie(model)           # (family, machine point) of grip compliance, or None
+        gr = 2 if self.grip_tie else 1             # body index of the right grip
+        self.grip_of = {p: 0 for p in left} | {p: gr for p in right}
+        self.site_points = {0: [], gr: []}
 
         cx = lambda pts: np.array([X0[sorted(pts), 0].mean(), 0.0])
         self._add_body(_Body("grip_left", -1, -1, cx(left), 0.0))
-        self._add_body(_Body("grip_right", -1, -1, cx(right), 0.0,
-                             joints=[("grip_x", _SLIDE, (1, 0, 0), (0, 0, 0))]))
-        for g, pts in ((0, sorted(left)), (1, sorted(right))):
+        if self.grip_tie:
+            # grip compliance: the actuated slide moves the machine's point; the grip body
+            # rides on it through a second x-slide, the tie spring k_g
+            self._add_body(_Body("grip_machine", -1, -1, cx(right), 0.0,
+                                 joints=[("grip_x", _SLIDE, (1, 0, 0), (0, 0, 0))]))
+            self._add_body(_Body("grip_right", -1, 1, cx(right), 0.0,
+                                 joints=[("grip_tie", _SLIDE, (1, 0, 0), (0, 0, 0))]))
+        else:
+            self._add_body(_Body("grip_right", -1, -1, cx(right), 0.0,
+                                 joints=[("grip_x", _SLIDE, (1, 0, 0), (0, 0, 0))]))
+        for g, pts in ((0, sorted(left)), (gr, sorted(right))):
             for p in pts:
                 self.site_points[g].append(p)
                 self.copies.setdefault(p, []).append(("site", g))
@@ -442,9 +469,24 @@ class _Plan:
         self.joint_spring: dict[str, tuple] = {}   # joint name -> (elem name, poly, springref)
         self.tendons: list[tuple] = []             # (elem name, {joint: coef}, poly, springlength)
         self.families_meta = []
+        self.dampers: list[tuple] = []             # (elem name, {joint: coef}, damping, frictionloss)
         cos_used = False
         for fi, fam in enumerate(model.families):
             where = f"family {fi} ({type(fam).__name__}, kind '{getattr(fam, 'kind', '?')}')"
+            if isinstance(fam, Tie):
+                self._tie(fi, fam, where)
+                continue
+            if isinstance(fam, PrandtlAngle) and not _parallel(model, fi):
+                raise MjcfError(
+                    f"{where}: the pivot spring with a slider (plasticity, Huber law, yield angle "
+                    f"{float(np.max(fam.x_yield)):.4g} rad) has no MJCF form: MuJoCo 4.0.1's springyield "
+                    f"is a yield angle, but its plastic flow depends on the time step and damping "
+                    f"(measured: hinge k = 10, springyield 0.1 rad yields at 0.38 N·mm with damping 1 and "
+                    f"h = 1 ms, 0.78 with damping 5, 0.58 with h = 0.5 ms), not the rate-independent "
+                    f"Prandtl element k·min(|x|, x_y); it would need a rate-independent plastic spring")
+            if isinstance(fam, (ViscousAngle, PrandtlAngle)):
+                self._dissipative(fi, fam, where)
+                continue
             if not isinstance(fam, (Axial, Angle)):
                 raise MjcfError(f"{where}: element family {type(fam).__name__} has no MJCF form yet "
                                 f"(supported: Axial springs on links, Angle springs between link "
@@ -485,6 +527,68 @@ class _Plan:
             self.families_meta.append(dict(index=fi, cls=type(fam).__name__, kind=fam.kind,
                                            n=len(k), **lawmeta, structure=_structure_tag(model, fi)))
         self.cosine = "taylor4" if cos_used else None
+
+    def _angle_coef(self, a, b, c, d, w):
+        """Hinge coefficients of the angle from vector a→b to vector c→d."""
+        B1, B2 = self._vector_carrier(a, b, w), self._vector_carrier(c, d, w)
+        coef = {}
+        for h in self.hinges[B2]:
+            coef[h] = coef.get(h, 0.0) + 1.0
+        for h in self.hinges[B1]:
+            coef[h] = coef.get(h, 0.0) - 1.0
+        return {h: v for h, v in coef.items() if v != 0.0}
+
+    def _tie(self, fi, fam, where):
+        """Grip compliance: the tie is the stiffness of the grip body's slide on the machine's."""
+        if self.grip_tie is None or self.grip_tie[0] != fi:
+            raise MjcfError(
+                f"{where}: a Tie between points {fam.pairs.tolist()[:3]}… has no MJCF form here; only "
+                f"grip compliance (one tie from the machine's point to the right grip) is expressed. "
+                f"Pivot compliance would need each pivot's −45° layer point as its own body on two slide "
+                f"joints (stiffness k_p) under the pivot's tree root, with the −45° links hung from it")
+        name = f"{fam.kind}{fi}_0"
+        self.joint_spring["grip_tie"] = (name, float(fam.k[0]) * np.array([1.0, 0.0, 0.0]), 0.0)
+        self.families_meta.append(dict(index=fi, cls="Tie", kind=fam.kind, n=1, law="Quadratic",
+                                       law_params={}, structure="grip_tie",
+                                       machine_point=int(self.grip_tie[1])))
+
+    def _dissipative(self, fi, fam, where):
+        """Pivot viscosity (tendon damping) and pivot friction (tendon frictionloss).
+
+        Each element becomes a fixed tendon over the same hinges, with the same
+        coefficients, as the spring on its angle (a tendon even where the
+        spring is a single hinge's stiffness: the quasi-static driver rewrites
+        joint damping from the dofs' stiffness, :func:`apply_dynamics`, tendon
+        damping it leaves alone).  The tendon's stiffness is 0.
+
+        * :class:`~panto_mj.dissipative.ViscousAngle`: damping c (N·mm·s/rad),
+          the torque c·dΔ/dt.  The reference solves it by backward Euler
+          (incremental potential ½(c/Δt)(Δ − Δₙ₋₁)²); MuJoCo's damping acts on
+          the velocity within its own (implicit) integrator, so the two agree
+          as Δt → 0 and for the same time history, not step by step.
+        * :class:`~panto_mj.dissipative.PrandtlAngle` in parallel with the pivot
+          spring (dry friction, kind 'f'): frictionloss τ_f = k·x_y (N·mm).
+          MuJoCo's frictionloss is a *regularised* dry friction (a soft
+          constraint on the velocity) without the stick spring k of the
+          reference's Prandtl element: a stuck pivot holds its angle through the
+          constraint, not through an elastic range x_y.
+        """
+        visc = isinstance(fam, ViscousAngle)
+        for e, (a, b, c, d) in enumerate(fam.quads):
+            w = f"{where}, element {e}"
+            coef = self._angle_coef(a, b, c, d, w)
+            if not coef:
+                raise MjcfError(f"{w}: both vectors move rigidly together; the element does nothing")
+            if visc:
+                self.dampers.append((f"{fam.kind}{fi}_{e}", coef, float(fam.c[e]), 0.0))
+            else:
+                xy = float(np.broadcast_to(np.asarray(fam.x_yield, float), (len(fam.k),))[e])
+                self.dampers.append((f"{fam.kind}{fi}_{e}", coef, 0.0, float(fam.k[e]) * xy))
+        meta = {"c": np.asarray(fam.c, float).tolist()} if visc else \
+            {"tau_f": (np.asarray(fam.k, float) * np.asarray(fam.x_yield, float)).tolist()}
+        self.families_meta.append(dict(index=fi, cls=type(fam).__name__, kind=fam.kind, n=len(fam.quads),
+                                       law="damping" if visc else "frictionloss", law_params=meta,
+                                       structure=_structure_tag(model=self.model, fi=fi)))
 
     def _place(self, name, coef, poly, off):
         """Spring on x = Σ coef·q − off: a joint stiffness if one joint, else a fixed tendon.
@@ -538,13 +642,54 @@ def _law_poly(law, where):
                                                  "law_params": {"c3": law.c3, "c4": law.c4}}
     if isinstance(law, Cosine):
         return np.array([1.0, 0.0, -1.0 / 6.0]), {"law": "Cosine", "law_params": {}}
+    if isinstance(law, Exponential):
+        # k·(exp(cx) − 1 − cx)/c² = k·(x²/2 + c·x³/6 + c²·x⁴/24 + c³·x⁵/120 + …): MuJoCo's energy
+        # k1·x²/2 + k2·x³/3 + k3·x⁴/4 matches it to x⁴ with (k, k·c/2, k·c²/6); the truncation
+        # error is k·c³·x⁵/120 + O(x⁶) per element (relative (c·x)³/60 of the quadratic energy)
+        c = float(law.c)
+        return np.array([1.0, c / 2.0, c * c / 6.0]), {"law": "Exponential", "law_params": {"c": c},
+                                                       "truncation": "taylor4"}
     raise MjcfError(f"{where}: spring law {law!r} has no MJCF form; MuJoCo's stiffness is a "
-                    f"cubic polynomial of the strain (use Quadratic, Polynomial or Cosine)")
+                    f"cubic polynomial of the strain (use Quadratic, Polynomial, Cosine or Exponential)")
+
+
+def _grip_tie(model: Model):
+    """(family index, machine point) when ``model`` has the grip-compliance layout, else None."""
+    if len(model.X0) != model.lattice.n_nodes + 1:
+        return None
+    from .effects.grip_compliance import GripCompliance
+    ref = GripCompliance().apply(build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max),
+                                 {"k_grip": 1.0})
+    if not (np.allclose(model.X0, ref.X0, atol=1e-12) and np.array_equal(model.dof, ref.dof)
+            and np.allclose(model.ubar, ref.ubar)):
+        return None
+    ties = [i for i, f in enumerate(model.families) if isinstance(f, Tie)]
+    t = ref.families[-1]
+    if len(ties) != 1 or not np.array_equal(model.families[ties[0]].pairs, t.pairs) \
+            or np.any(model.families[ties[0]].offset != 0):
+        return None
+    return ties[0], int(t.pairs[0, 0])
+
+
+def _parallel(model: Model, fi: int) -> bool:
+    """True when family fi (a dissipative angle family) acts beside another spring on the same angles."""
+    f = model.families[fi]
+    return any(j != fi and isinstance(g, Angle) and not isinstance(g, (ViscousAngle, PrandtlAngle))
+               and g.quads.shape == f.quads.shape and np.array_equal(g.quads, f.quads)
+               for j, g in enumerate(model.families))
 
 
 def _check_boundary(model: Model):
     lat = model.lattice
+    if _grip_tie(model) is not None:
+        return
     ref = build_model(lat, (1.0, 1.0, 1.0), u_max=model.u_max)
+    if any(isinstance(f, Tie) for f in model.families) and len(model.X0) > lat.n_nodes:
+        kinds = sorted({f.kind for f in model.families if isinstance(f, Tie)})
+        raise MjcfError(f"Tie families of kind {kinds} on {len(model.X0) - lat.n_nodes} added points: only "
+                        f"grip compliance (kind 'g') has an MJCF form; pivot compliance (kind 'p') would need "
+                        f"each pivot's −45° layer point as its own body on two slide joints (stiffness k_p) "
+                        f"under the pivot's tree root, with the −45° links hung from it")
     if model.X0.shape != lat.X0.shape or not np.allclose(model.X0, lat.X0, atol=1e-12):
         raise MjcfError(f"the model has {len(model.X0)} points, the lattice {lat.n_nodes}: points added "
                         f"by a modifier have no MJCF form yet")
@@ -558,6 +703,11 @@ def _structure_tag(model: Model, fi: int):
     """'lattice:<i>' if family fi has the same elements as family i of build_model, else arrays."""
     fam = model.families[fi]
     ref = build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max).families
+    if isinstance(fam, (ViscousAngle, PrandtlAngle)):
+        for i, r in enumerate(ref):
+            if isinstance(r, Angle) and r.quads.shape == fam.quads.shape and np.array_equal(r.quads, fam.quads):
+                return f"lattice:{i}"
+        return {"points": np.asarray(fam.quads).tolist()}
     for i, r in enumerate(ref):
         if type(r) is type(fam) and r.kind == fam.kind:
             A = r.pairs if isinstance(r, Axial) else r.quads
@@ -689,9 +839,11 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
         if 0 <= b.point < lat.n_main and b.point in pivots \
                 and plan.copies[b.point][0] == ("body", bi):
             body.add_geom(default=d_piv, name=f"pivot{b.point + 1}")
-        if b.name.startswith("grip_"):
-            g = 0 if b.name == "grip_left" else 1
-            pts = plan.site_points[g]
+        if b.name == "grip_machine":  # grip compliance: the machine's crosshead (needs a mass)
+            body.add_geom(default=d_vis, type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[visual.beam_mm, 0, 0],
+                          density=1e-6, name="grip_machine")
+        if bi in plan.site_points:
+            pts = plan.site_points[bi]
             ys = X0[pts, 1]
             h = (ys.max() - ys.min()) / 2 + 2 * visual.beam_mm
             body.add_geom(default=d_vis, type=mujoco.mjtGeom.mjGEOM_BOX,
@@ -703,6 +855,12 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
 
     for ename, coef, poly, off in plan.tendons:
         t = spec.add_tendon(name=ename, stiffness=poly.tolist(), springlength=[off, off])
+        for h, cf in coef.items():
+            t.wrap_joint(jname[h], float(cf))
+    for ename, coef, damping, friction in plan.dampers:
+        t = spec.add_tendon(name=ename, stiffness=[0.0, 0.0, 0.0], springlength=[0.0, 0.0])
+        t.damping = [damping, 0.0, 0.0] if np.ndim(t.damping) else damping
+        t.frictionloss = friction
         for h, cf in coef.items():
             t.wrap_joint(jname[h], float(cf))
 
@@ -734,6 +892,8 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
             "dynamics": {"tau_s": dynamics.tau_s, "zeta": dynamics.zeta},
             "visual": {k: getattr(visual, k) for k in VisualOptions.__dataclass_fields__},
             "units": "length mm, force N, time s, mass t, energy N*mm, angle rad"}
+    if plan.grip_tie is not None:
+        meta["grip_tie"] = {"family": plan.grip_tie[0], "machine_point": plan.grip_tie[1]}
     spec.add_text(name=TEXT_NAME, data=json.dumps(meta, separators=(",", ":")))
     _apply_dynamics_spec(spec, dynamics)
     return spec
@@ -833,6 +993,10 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             t = tendons[name]
             el.set("stiffness", num(t.stiffness))
             el.set("springlength", num(t.springlength))
+            if np.any(np.asarray(t.damping) != 0):
+                el.set("damping", num(t.damping))
+            if t.frictionloss != 0:
+                el.set("frictionloss", num(t.frictionloss))
     ET.indent(root, "  ")
     return ET.tostring(root, encoding="unicode") + "\n"
 
@@ -1072,7 +1236,15 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
         name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
         if p is None:  # a grip body
             if types == [_SLIDE]:
-                q[adr[0]] = gx
+                tie = tw.meta.get("grip_tie")
+                if tie and name == "grip_machine":     # the machine's point (grip compliance)
+                    mp = tie["machine_point"]
+                    q[adr[0]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
+                elif tie and name == "grip_right":     # the grip on its tie slide, relative to the machine
+                    pj = m.body_jntadr[par]
+                    q[adr[0]] = gx - q[m.jnt_qposadr[pj]]
+                else:
+                    q[adr[0]] = gx
             ang[b] = ang0[b]
         elif types == [_SLIDE, _SLIDE, _HINGE]:  # free root, oriented along its slide-only child's link
             o = bp[stretch_child[b]]

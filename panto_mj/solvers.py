@@ -215,6 +215,9 @@ def newton_path(problem, lams, u0=None, opts=NewtonOptions(), tangent_predictor=
     tr.add(res.u, lams[0], res.iterations, res.residual)
     lam = float(lams[0])
     for target in lams[1:]:
+        if abs(target - lam) <= 1e-14:          # a repeated value: the same point again (one per λ)
+            tr.add(res.u, target, 0, res.residual)
+            continue
         while abs(target - lam) > 1e-14:
             dl = target - lam
             while True:
