@@ -253,7 +253,8 @@ def _summary(label, name, effect, res, recs_full, held_masks):
 
 
 def _fit_task(task):
-    label, name, effect, recs_train, recs_full, held, start, fixed = task
+    label, name, effect, recs_train, recs_full, held, start, fixed = task[:8]
+    max_nfev = task[8] if len(task) > 8 else 60
     lat = recs_full[0].lattice
     umax = max(float(np.max(np.abs(r.u_mm))) for r in recs_full)
     spec = ModelSpec(lat, u_max=umax, effects=[] if effect is None else [effect], fixed=dict(fixed or {}))
@@ -261,10 +262,10 @@ def _fit_task(task):
         best = None
         starts = [start]
         if effect is not None and effect.name in ("pivot_plasticity", "pivot_friction"):
-            p = effect.params[0]
-            starts = [{**start, p.name: p.start}, {**start, p.name: p.start * (0.3 if p.name == "psi_y" else 5)}]
+            p = effect.params[0]                 # kinks in the laws: a second start, further in
+            starts = [start, {**start, p.name: start.get(p.name, p.start) * (0.3 if p.name == "psi_y" else 5)}]
         for st in starts:
-            res = fit(recs_train, spec, start=st)
+            res = fit(recs_train, spec, start=st, max_nfev=max_nfev)
             if best is None or res.chi2 < best.chi2:
                 best = res
         # the forward model ran on every sample, so the predictions cover the held-out ones too
@@ -341,10 +342,14 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
     train = [_split(r, h) for r, h in zip(recs, held)]
     start = {k: base.params[k] for k in ("a", "b", "s")}
     cands, locs, skipped = candidate_effects(recs, located, max_defects)
-    # stage 1: every effect and defect location with a, b, s held at the base fit (one parameter each)
+    # stage 1: every effect with a short fit (a, b, s free), every defect location with a, b, s held
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
-    screen = _run([(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params}, start)
-                   for e in cands + locs], jobs, None)
+    # (effects start from the paper's Eq. 16 + Y-scale path, not from the base fit, which a
+    # missing hysteresis or rate effect can drive to a bound)
+    screen = _run([(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params},
+                    None, 8) for e in cands] +
+                  [(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params}, start)
+                   for e in locs], jobs, None)
     ok = sorted((c for c in screen if "error" not in c), key=lambda c: c["chi2"])
     top, names = [], set()
     for c in ok:
@@ -353,10 +358,23 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
             names.add(c["name"])
     # stage 2: the three best, with a, b, s refitted too
     tasks = [("base", "base", None, train, recs, held, start, None)]
-    tasks += [(c["label"], c["name"], c["effect"], train, recs, held,
-               {**start, **{p.name: c["params"][p.name] for p in c["effect"].params}}, None) for c in top]
-    say(f"fitting {len(tasks) - 1} leading candidates on {jobs} processes: " + ", ".join(c["label"] for c in top))
+    for c in top:     # two starts each: where the screening ended, and the base fit with the effect's start
+        eff = c["effect"]
+        tasks.append((c["label"], c["name"], eff, train, recs, held,
+                      {**{k: c["params"][k] for k in ("a", "b", "s") if k in c["params"]},
+                       **{p.name: c["params"][p.name] for p in eff.params}}, None))
+        tasks.append((c["label"], c["name"], eff, train, recs, held,
+                      {**start, **{p.name: (c["params"][p.name] if eff.name == "local_defect" else p.start)
+                                   for p in eff.params}}, None))
+    say(f"fitting {len(top)} leading candidates from two starts each on {jobs} processes: "
+        + ", ".join(c["label"] for c in top))
     results = _run(tasks, jobs, say)
+    best_of = {}
+    for r in results:                       # keep the better start of each candidate
+        if r["label"] not in best_of or ("error" in best_of[r["label"]] and "error" not in r) or \
+                ("error" not in r and r["chi2"] < best_of[r["label"]]["chi2"]):
+            best_of[r["label"]] = r
+    results = list(best_of.values())
     base_t = next(r for r in results if r["label"] == "base")
     cand = [r for r in results if r["label"] != "base"]
     for c in cand:

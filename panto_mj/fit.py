@@ -42,6 +42,14 @@ __all__ = ["FitStatus", "FitResult", "fit", "Channel"]
 CHANNELS = ("force", "positions")
 
 
+def _solve_errors():
+    from .history import HistoryError
+    return (ForwardError, HistoryError)
+
+
+SOLVE_ERRORS = _solve_errors()
+
+
 class FitStatus(enum.Enum):
     CONVERGED = "converged"
     MAX_EVALUATIONS = "max_evaluations"
@@ -216,10 +224,18 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     def resid(x, preds):
         return np.concatenate([(_pred_values(c, preds[c.rec]) - c.data) / sig[id(c)] for c in chans])
 
+    n_res = sum(len(c.data) for c in chans)
+
     def fun(x):
         key = x.tobytes()
         if key not in cache:
-            preds = predict_all(th_of(x), cache.get("last"))
+            try:
+                preds = predict_all(th_of(x), cache.get("last"))
+            except SOLVE_ERRORS:
+                # no equilibrium there (e.g. a kink law at an extreme stiffness ratio): a large cost
+                # makes the trust region step back; the point is logged
+                log.append({"params": th_of(x), "cost": None, "note": "forward solve failed"})
+                return np.full(n_res, 1e4)
             cache.clear()
             cache[key] = preds
             cache["last"] = preds
@@ -238,9 +254,14 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         warm = base
         for j in range(len(x)):
             h = 1e-4 * max(1.0, abs(x[j]))     # well above the solver tolerance's noise
-            xp = x.copy()
-            xp[j] += h
-            J[:, j] = (resid(xp, predict_all(th_of(xp), warm)) - r0) / h
+            for sgn in (1.0, -1.0):            # backward difference where the forward one fails
+                xp = x.copy()
+                xp[j] += sgn * h
+                try:
+                    J[:, j] = sgn * (resid(xp, predict_all(th_of(xp), warm)) - r0) / h
+                    break
+                except SOLVE_ERRORS:
+                    J[:, j] = 0.0
         return J
 
     status, message = FitStatus.CONVERGED, ""
@@ -260,7 +281,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
             status, message = FitStatus.MAX_EVALUATIONS, f"stopped after {sol.nfev} evaluations"
         else:
             message = sol.message
-    except ForwardError as exc:
+    except SOLVE_ERRORS as exc:
         raise ForwardError(f"fit failed: {exc}") from exc
 
     x = sol.x

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Quadratic", "Cosine", "Polynomial", "Huber"]
+__all__ = ["Quadratic", "Cosine", "Polynomial", "Huber", "Exponential"]
 
 
 @dataclass(frozen=True)
@@ -85,3 +85,28 @@ class Huber:
         de = np.where(el, k * x, k * xy * np.sign(x))
         d2e = np.where(el, k, 0.0) * np.ones_like(x)
         return e, de, d2e
+
+
+@dataclass(frozen=True)
+class Exponential:
+    """e = k·(exp(c·x) − 1 − c·x)/c²: force k·(exp(c·x) − 1)/c, tangent k·exp(c·x) > 0.
+
+    A smooth, everywhere-stable asymmetric law: with c > 0 it stiffens in
+    tension and softens in compression (c < 0 the reverse); c → 0 is the
+    quadratic law.
+
+    Parameters
+    ----------
+    c : float
+        Rate of change of the tangent stiffness with x, 1/[x] (1/mm axial).
+    """
+
+    c: float = 0.0
+
+    def terms(self, x, k):
+        c = self.c
+        if abs(c) < 1e-12:
+            return Quadratic().terms(x, k)
+        cx = c * x
+        ex = np.exp(cx)
+        return k * (np.expm1(cx) - cx) / c**2, k * np.expm1(cx) / c, k * ex

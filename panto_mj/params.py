@@ -54,7 +54,7 @@ class ParamSpec:
 
 
 BASE_PARAMS = (
-    ParamSpec("a", "N/mm", 1e-3, 1e5, doc="axial stiffness of a link (Eq. 2)"),
+    ParamSpec("a", "N/mm", 1e-2, 1e4, doc="axial stiffness of a link (Eq. 2)"),
     ParamSpec("b", "N·mm", 1e-4, 1e4, doc="bending stiffness of an elastic joint (Eq. 1)"),
     ParamSpec("s", "N·mm", 1e-4, 1e4, doc="pivot shear stiffness per quadrant (Eq. 3)"),
 )

@@ -1,20 +1,20 @@
 """``axial_nonlinearity`` and ``shear_nonlinearity``: spring laws beyond quadratic."""
 from __future__ import annotations
 
-from ..laws import Polynomial
+from ..laws import Exponential, Polynomial
 from ..params import ParamSpec
 from .base import Effect, family, replace_family
 
 
 class AxialNonlinearity(Effect):
     name = "axial_nonlinearity"
-    doc = ("the axial law stiffens (k2 > 0) or softens (k2 < 0) with stretch: "
-           "force = a·x·(1 + k2·x), x = ℓ − ℓ0 in mm, k2 in 1/mm")
-    params = (ParamSpec("k2_axial", "1/mm", -12.0, 200.0, log=False,
+    doc = ("the axial law stiffens in tension and softens in compression (k2 > 0), or the reverse "
+           "(k2 < 0): tangent stiffness a·exp(k2·x), x = ℓ − ℓ0 in mm, k2 in 1/mm")
+    params = (ParamSpec("k2_axial", "1/mm", -200.0, 200.0, log=False,
                         doc="relative change of the axial stiffness per mm of stretch", start=0.0),)
 
     def apply(self, model, theta):
-        return replace_family(model, family(model, "a"), law=Polynomial(c3=theta["k2_axial"]))
+        return replace_family(model, family(model, "a"), law=Exponential(c=theta["k2_axial"]))
 
 
 class ShearNonlinearity(Effect):

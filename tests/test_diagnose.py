@@ -1,0 +1,135 @@
+"""Discrepancy discovery: verdicts on synthetic and concealed recordings, report shape, robustness."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from panto_mj.cli import main
+from panto_mj.diagnose import FORMAT, diagnose, estimate_sigma
+from panto_mj.effects import GripCompliance, LocalDefect
+from panto_mj.lattice import Lattice, paper_specimen
+from panto_mj.params import ModelSpec
+from panto_mj.recording import make_recording, read_recording, write_recording
+from panto_mj.synthetic import synthetic_recording
+
+ROOT = Path(__file__).resolve().parents[1]
+BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
+KEY = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
+
+
+def _cycle():
+    up = np.linspace(0, 12, 70)
+    return np.concatenate([up, np.full(15, 12.0), up[::-1][1:]])
+
+
+def _rec(effects=(), theta=None, seed=1, u=None, **kw):
+    u = _cycle() if u is None else u
+    return synthetic_recording(ModelSpec(paper_specimen(), effects=list(effects)), {**BASE, **(theta or {})}, u,
+                               t_s=np.arange(len(u)) * 1.0, seed=seed, **kw)
+
+
+def test_noise_is_estimated_from_the_data_when_not_given():
+    rec = _rec(seed=4)
+    rec.sigma = {}
+    s = estimate_sigma(rec)
+    np.testing.assert_allclose(s["R_N"], 0.002, rtol=0.2)
+    np.testing.assert_allclose(s["xy_mm"], 0.05, rtol=0.1)
+
+
+def test_base_model_data_give_none_and_the_report_has_the_stated_shape():
+    d = diagnose([_rec(seed=2)], jobs=1)
+    r = d.report
+    assert r["format"] == FORMAT and r["verdict"] == "none" and r["effect"] is None
+    assert set(r) >= {"format", "verdict", "effect", "base_fit", "improved_fit", "candidates", "located",
+                      "explanation"}
+    assert set(r["base_fit"]) >= {"a", "b", "s", "chi2_dof", "rms"} and set(r["base_fit"]["rms"]) == {"R_N", "xy_mm"}
+    assert set(r["located"]) == {"nodes", "phases", "u_ranges_mm"}
+    assert "fits the recording to its noise level" in r["explanation"]
+    json.dumps(r)                                            # serialisable as it is
+
+
+@pytest.mark.slow
+def test_grip_compliance_is_found_and_refitted_to_noise():
+    d = diagnose([_rec([GripCompliance()], {"k_grip": 1.0}, seed=5)])
+    r = d.report
+    assert r["verdict"] == "grip_compliance"
+    assert abs(r["improved_fit"]["chi2_dof"] - 1) < 0.2
+    k, se = r["effect"]["parameters"]["k_grip"], r["effect"]["stderr"]["k_grip"]
+    assert abs(k - 1.0) < 3 * se + 0.02
+    assert r["base_fit"]["chi2_dof"] > 1.5 and r["candidates"][0]["name"] == "grip_compliance"
+
+
+@pytest.mark.slow
+def test_a_weak_pivot_is_named_by_its_node():
+    d = diagnose([_rec([LocalDefect(pivot=6)], {"defect_factor": 0.15}, seed=6)])
+    r = d.report
+    assert r["verdict"] == "local_defect" and r["effect"]["where"]["nodes"] == [6]
+    assert 6 in r["located"]["nodes"][:3]
+
+
+@pytest.mark.slow
+def test_physics_outside_the_library_is_unexplained_not_forced():
+    """A load-cell artefact (a periodic force error) is no effect of the library."""
+    rec = _rec(seed=7)
+    rec.R_N = rec.R_N + 0.012 * np.sin(2 * np.pi * rec.u_mm / 3.0)
+    d = diagnose([rec])
+    assert d.report["verdict"] == "unexplained"
+    assert "unexplained" in d.report["explanation"] or "left unexplained" in d.report["explanation"]
+
+
+def test_robustness_few_samples_is_refused_clearly(tmp_path, capsys):
+    rec = _rec(u=np.linspace(0, 12, 6))
+    write_recording(rec, tmp_path / "few")
+    assert main(["diagnose", str(tmp_path / "few.csv"), "--out", str(tmp_path / "r.json"), "--quiet"]) == 2
+    assert "fewer than 10 force samples" in capsys.readouterr().err
+
+
+def test_robustness_no_time_no_positions_nans_up_and_down(tmp_path):
+    u = _cycle()
+    rec = _rec(u=u, nodes="none", seed=8)
+    rec.t_s = None
+    rec.R_N[::17] = np.nan
+    write_recording(rec, tmp_path / "r")
+    assert main(["diagnose", str(tmp_path / "r.csv"), "--out", str(tmp_path / "rep.json"), "--quiet",
+                 "--plots", str(tmp_path / "plots"), "--jobs", "1"]) == 0
+    rep = json.loads((tmp_path / "rep.json").read_text())
+    assert rep["verdict"] == "none"
+    assert (tmp_path / "plots" / "fits.png").stat().st_size > 10_000
+
+
+def test_robustness_a_larger_lattice_runs():
+    lat = Lattice(12, 2, 13.0, 4)
+    u = np.linspace(0, 12, 60)
+    rec = synthetic_recording(ModelSpec(lat), BASE, u, seed=3)
+    d = diagnose([rec], jobs=1)
+    assert d.report["verdict"] == "none" and d.seconds < 120
+
+
+def test_concealed_files_reveal_nothing():
+    for p in (ROOT / "data" / "concealed").glob("rec_*.json"):
+        meta = json.loads(p.read_text())
+        assert set(meta) <= {"format", "specimen", "description", "sigma"}
+        assert meta["description"] == "bias-extension test"
+    assert len(KEY) >= 2 * 8 + 2 and sum(v["verdict"] == "none" for v in KEY.values()) >= 2
+    counts = {}
+    for v in KEY.values():
+        counts[v["verdict"]] = counts.get(v["verdict"], 0) + 1
+    assert all(c >= 2 for c in counts.values()) and len(counts) == 9
+
+
+@pytest.mark.slow
+def test_blind_discovery_on_the_concealed_recordings():
+    right, chi, false = 0, [], 0
+    for name, truth in sorted(KEY.items()):
+        d = diagnose([read_recording(ROOT / "data" / "concealed" / name)])
+        v = d.report["verdict"]
+        if v == truth["verdict"]:
+            right += 1
+            fitb = d.report["improved_fit"] or d.report["base_fit"]
+            chi.append(fitb["chi2_dof"])
+        if truth["verdict"] == "none" and v != "none":
+            false += 1
+    assert right >= 0.9 * len(KEY)
+    assert false == 0
+    assert all(abs(c - 1) <= 0.2 for c in chi), chi
