@@ -209,11 +209,13 @@ def candidate_effects(recs, located, max_defects=24):
             continue
         cands.append(e)
     locs = all_locations(lat)
-    if located.get("nodes"):
+    if len(locs) > max_defects and located.get("nodes"):
+        # a large lattice: only the places next to the worst-fitting nodes (the base fit can shift
+        # the misfit around, so on small lattices every place is screened)
         hot = set(located["nodes"][:3])
         near = [d for d in locs if hot & set(d.where(lat)["nodes"])]
         locs = near or locs
-    return cands, locs[:max_defects] if len(locs) > max_defects else locs, skipped
+    return cands, locs[:max_defects], skipped
 
 
 def _summary(label, name, effect, res, recs_full, held_masks):

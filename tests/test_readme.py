@@ -26,10 +26,17 @@ def _examples():
     return out
 
 
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """One folder for all examples, in README order (later ones use earlier ones' files)."""
+    d = tmp_path_factory.mktemp("readme")
+    (d / "data").symlink_to(README.parent / "data")      # the README runs from the checkout
+    return d
+
+
 @pytest.mark.parametrize("cmd,shown", _examples(), ids=[c for c, _ in _examples()])
-def test_readme_example(cmd, shown, tmp_path, monkeypatch, capsys):
-    (tmp_path / "data").symlink_to(README.parent / "data")      # the README runs from the checkout
-    monkeypatch.chdir(tmp_path)
+def test_readme_example(cmd, shown, workdir, monkeypatch, capsys):
+    monkeypatch.chdir(workdir)
     rc = main(shlex.split(cmd)[1:])
     cap = capsys.readouterr()
     printed = (cap.out + cap.err).splitlines()
