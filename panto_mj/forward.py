@@ -73,9 +73,21 @@ class Forward:
                 vals = np.linspace(0, vals.max(), max_points + 1)[1:]
             self._grid[side] = np.concatenate([[0.0], vals]) * side
 
-    @property
-    def n_solves_per_call(self) -> int:
-        return 1
+    def _to_samples(self, side, lams, Rg, Xg, Eg, R, xy, extra):
+        """Copy (or, on a coarser grid, interpolate) grid values onto this side's samples, in place."""
+        mask = self.lam * side > 0
+        x = self.lam[mask] * side
+        key = lams * side
+        if len(lams) - 1 == len(np.unique(x)) and np.allclose(np.sort(np.unique(x)), key[1:]):
+            idx = np.searchsorted(key, x)
+            R[mask], xy[mask] = Rg[idx], Xg[idx]
+            for k, v in Eg.items():
+                extra.setdefault(k, np.zeros(len(self.lam)))[mask] = v[idx]
+        else:
+            R[mask] = CubicSpline(key, Rg)(x)
+            xy[mask] = CubicSpline(key, Xg, axis=0)(x)
+            for k, v in Eg.items():
+                extra.setdefault(k, np.zeros(len(self.lam)))[mask] = CubicSpline(key, v)(x)
 
     def predict(self, theta: dict, warm: Prediction | None = None) -> Prediction:
         """Channels at the recording's samples for parameters ``theta`` (dict, units of ModelSpec)."""
@@ -94,19 +106,7 @@ class Forward:
             Rg = np.array([e.R for e in evs])
             Xg = model.main_positions(np.array([model.positions(q, l) for q, l in zip(qs, lams)]))
             Eg = {k: np.array([e.split.get(k, 0.0) for e in evs]) for k in evs[-1].split}
-            mask = (self.lam * side > 0)
-            x = self.lam[mask] * side
-            key = lams * side
-            if len(lams) - 1 == len(np.unique(x)) and np.allclose(np.sort(np.unique(x)), key[1:]):
-                idx = np.searchsorted(key, x)
-                R[mask], xy[mask] = Rg[idx], Xg[idx]
-                for k, v in Eg.items():
-                    extra.setdefault(k, np.zeros(len(self.lam)))[mask] = v[idx]
-            else:
-                R[mask] = CubicSpline(key, Rg)(x)
-                xy[mask] = CubicSpline(key, Xg, axis=0)(x)
-                for k, v in Eg.items():
-                    extra.setdefault(k, np.zeros(len(self.lam)))[mask] = CubicSpline(key, v)(x)
+            self._to_samples(side, lams, Rg, Xg, Eg, R, xy, extra)
         zero = self.lam == 0
         if zero.any():
             X0 = model.main_positions(model.positions(np.zeros(model.n), 0.0))

@@ -37,7 +37,6 @@ import re
 
 import mujoco
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from .errors import InputError
 from .forward import Forward, ForwardError, Prediction
@@ -192,19 +191,7 @@ class MujocoForward(Forward):
             X0 = model.main_positions(model.positions(np.zeros(model.n), 0.0))
             Xg = np.concatenate([X0[None], Xg])
             Eg = {k: np.concatenate([[0.0], v]) for k, v in Eg.items()}
-            mask = self.lam * side > 0
-            x = self.lam[mask] * side
-            key = lams * side
-            if len(lams) - 1 == len(np.unique(x)) and np.allclose(np.sort(np.unique(x)), key[1:]):
-                idx = np.searchsorted(key, x)
-                R[mask], xy[mask] = Rg[idx], Xg[idx]
-                for k, v in Eg.items():
-                    extra.setdefault(k, np.zeros(n))[mask] = v[idx]
-            else:
-                R[mask] = CubicSpline(key, Rg)(x)
-                xy[mask] = CubicSpline(key, Xg, axis=0)(x)
-                for k, v in Eg.items():
-                    extra.setdefault(k, np.zeros(n))[mask] = CubicSpline(key, v)(x)
+            self._to_samples(side, lams, Rg, Xg, Eg, R, xy, extra)
         zero = self.lam == 0
         if zero.any():
             xy[zero] = model.main_positions(model.positions(np.zeros(model.n), 0.0))
@@ -213,7 +200,7 @@ class MujocoForward(Forward):
     # ------------------------------------------------------------------ driver
     def _run(self, c: _Compiled, model, lams, warm_states):
         """Settle the twin at every λ of ``lams`` (one side, |λ| increasing); R, main xy, energies, states."""
-        sim, o = c.sim, self.options
+        sim = c.sim
         lat = model.lattice
         k_n = len(lams)
         R = np.empty(k_n)

@@ -33,6 +33,14 @@ def _no_negative_zero(text):
     return text[1:] if text.startswith("-") and text.strip("-0.e+") == "" else text
 
 
+def add_path_args(p):
+    """--u-max, --points, --method: the equilibrium path to solve."""
+    p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
+    p.add_argument("--points", type=int, default=20, help="increments from λ = 0 to 1 (default 20)")
+    p.add_argument("--method", choices=["riks", "newton"], default="riks",
+                   help="arc-length (Eqs. 8-15, default) or displacement-controlled Newton (Eq. 7)")
+
+
 def print_table(headers, rows, fmt=None, file=None):
     """A plain fixed-width table."""
     file = file or sys.stdout

@@ -8,7 +8,7 @@ import numpy as np
 from ..abacus import UNITS, AbacusError, SweepError, figure, sweep
 from ..cli import UserError
 from ..model import Stiffness
-from ._common import add_lattice_args, add_stiffness_args, lattice_from_args, print_table
+from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
 
 NAME = "abacus"
 HELP = ("the abacus of the seed paper (Fig. 12): R(λ) on a log scale for a sweep of one "
@@ -34,10 +34,7 @@ def add_arguments(p):
                    help="read --values as multiples of the base value of each swept parameter")
     add_stiffness_args(p)
     add_lattice_args(p)
-    p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
-    p.add_argument("--points", type=int, default=20, help="increments from λ = 0 to 1 (default 20)")
-    p.add_argument("--method", choices=["riks", "newton"], default="riks",
-                   help="arc-length (Eqs. 8-15, default) or displacement-controlled Newton (Eq. 7)")
+    add_path_args(p)
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes (default: the number of CPUs; 1 runs in-process)")
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")

@@ -4,7 +4,7 @@ from __future__ import annotations
 from ..cli import UserError
 from ..model import build_model
 from ..reference import solve_path
-from ._common import add_lattice_args, add_stiffness_args, lattice_from_args, print_table
+from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
 
 NAME = "reference"
 HELP = "solve the reference Piola-Hencky model along the bias-extension path (Riks or Newton)"
@@ -14,10 +14,7 @@ ORDER = 11
 def add_arguments(p):
     add_stiffness_args(p)
     add_lattice_args(p)
-    p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
-    p.add_argument("--points", type=int, default=20, help="increments from λ = 0 to 1 (default 20)")
-    p.add_argument("--method", choices=["riks", "newton"], default="riks",
-                   help="arc-length (Eqs. 8-15, default) or displacement-controlled Newton (Eq. 7)")
+    add_path_args(p)
     p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
                    help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
     p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm)")
