@@ -30,8 +30,10 @@ from scipy.stats import chi2 as chi2_dist
 from .effects import (AxialNonlinearity, GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity,
                       PivotViscosity, ShearNonlinearity, all_locations)
 from .errors import InputError
-from .fit import fit
+from .estimates import eq16
+from .fit import SOLVE_ERRORS, fit
 from .params import ModelSpec
+from .starts import grid_starts, search
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT"]
 
@@ -255,23 +257,37 @@ def _summary(label, name, effect, res, recs_full, held_masks):
 
 
 def _fit_task(task):
+    """One candidate fit in a worker process.
+
+    ``start`` is a dict, or ``"search"``: score a grid of starting points
+    (:mod:`panto_mj.starts`, one solve each) and run short fits from the two
+    best; the result carries the other's end point as ``alt_params``.
+    """
     label, name, effect, recs_train, recs_full, held, start, fixed = task[:8]
     max_nfev = task[8] if len(task) > 8 else 60
+    extra = task[9] if len(task) > 9 else []
     lat = recs_full[0].lattice
     umax = max(float(np.max(np.abs(r.u_mm))) for r in recs_full)
     spec = ModelSpec(lat, u_max=umax, effects=[] if effect is None else [effect], fixed=dict(fixed or {}))
     try:
-        best = None
-        starts = [start]
-        if effect is not None and effect.name in ("pivot_plasticity", "pivot_friction"):
-            p = effect.params[0]                 # kinks in the laws: a second start, further in
-            starts = [start, {**start, p.name: start.get(p.name, p.start) * (0.3 if p.name == "psi_y" else 5)}]
+        if start == "search":
+            pts = search(recs_train, spec, grid_starts(spec, extra), recs_full[0].sigma, keep=2)
+            starts = [th for _, th in pts] or [{}]
+        else:
+            starts = [start]
+        fits = []
         for st in starts:
-            res = fit(recs_train, spec, start=st, max_nfev=max_nfev)
-            if best is None or res.chi2 < best.chi2:
-                best = res
+            try:
+                fits.append(fit(recs_train, spec, start=st, max_nfev=max_nfev))
+            except SOLVE_ERRORS:
+                continue
+        if not fits:
+            raise RuntimeError("no start could be solved")
+        fits.sort(key=lambda r: r.chi2)
         # the forward model ran on every sample, so the predictions cover the held-out ones too
-        return _summary(label, name, effect, best, recs_full, held)
+        out = _summary(label, name, effect, fits[0], recs_full, held)
+        out["alt_params"] = fits[1].params if len(fits) > 1 else None
+        return out
     except Exception as exc:  # a candidate that cannot be fitted is reported, not fatal
         return {"label": label, "name": name, "effect": effect, "error": f"{type(exc).__name__}: {exc}"}
 
@@ -326,7 +342,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
     recs = [_with_sigma(r, s) for r, s in zip(recs, sig)]
     say = progress or (lambda s: None)
     say("base fit")
-    base = fit(recs)
+    base = _base_fit(recs)
     located = locate(recs, base)
     report = {"format": FORMAT, "verdict": "none", "effect": None,
               "base_fit": _fit_block(base), "improved_fit": None, "candidates": [],
@@ -346,10 +362,12 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
     cands, locs, skipped = candidate_effects(recs, located, max_defects)
     # stage 1: every effect with a short fit (a, b, s free), every defect location with a, b, s held
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
-    # (effects start from the paper's Eq. 16 + Y-scale path, not from the base fit, which a
-    # missing hysteresis or rate effect can drive to a bound)
-    screen = _run([(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params},
-                    None, 8) for e in cands] +
+    # (effects start from the best points of a grid search — Eq. 16 ratios, the base fit and a coarse
+    # grid of ratios and effect values — since a missing hysteresis or rate effect can drive the base
+    # fit to a bound, and force-only data leave a, b, s several valleys)
+    k16 = eq16(1700.0, 0.4, lat)
+    extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
+    screen = _run([(e.label(), e.name, e, train, recs, held, "search", None, 8, extra) for e in cands] +
                   [(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params}, start)
                    for e in locs], jobs, None)
     ok = sorted((c for c in screen if "error" not in c), key=lambda c: c["chi2"])
@@ -360,14 +378,16 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
             names.add(c["name"])
     # stage 2: the three best, with a, b, s refitted too
     tasks = [("base", "base", None, train, recs, held, start, None)]
-    for c in top:     # two starts each: where the screening ended, and the base fit with the effect's start
+    for c in top:     # two starts each: where the screening ended, and its runner-up (or the base fit)
         eff = c["effect"]
         tasks.append((c["label"], c["name"], eff, train, recs, held,
                       {**{k: c["params"][k] for k in ("a", "b", "s") if k in c["params"]},
                        **{p.name: c["params"][p.name] for p in eff.params}}, None))
+        alt = c.get("alt_params") or {**start, **{p.name: (c["params"][p.name] if eff.name == "local_defect"
+                                                           else p.start) for p in eff.params}}
         tasks.append((c["label"], c["name"], eff, train, recs, held,
-                      {**start, **{p.name: (c["params"][p.name] if eff.name == "local_defect" else p.start)
-                                   for p in eff.params}}, None))
+                      {k: v for k, v in alt.items() if k in ("a", "b", "s") or k in {p.name for p in eff.params}},
+                      None))
     say(f"fitting {len(top)} leading candidates from two starts each on {jobs} processes: "
         + ", ".join(c["label"] for c in top))
     results = _run(tasks, jobs, say)
@@ -413,6 +433,22 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
     report["explanation"] = _explain(report, base, improved, located, best)
     report["seconds"] = round(time.perf_counter() - t0, 2)
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0)
+
+
+def _base_fit(recs):
+    """The base fit from the paper's path and from the best point of a grid of a : b : s ratios."""
+    res = fit(recs)
+    spec = res.spec
+    pts = search(recs, spec, grid_starts(spec), res.sigma, keep=1)
+    if pts and pts[0][0] < res.chi2:
+        try:
+            other = fit(recs, spec, start=pts[0][1])
+        except SOLVE_ERRORS:
+            return res
+        if other.chi2 < res.chi2:
+            other.stages = {**res.stages, "grid_start": pts[0][1]}
+            return other
+    return res
 
 
 def _fit_block(res, effect=None):

@@ -36,6 +36,9 @@ class ParamSpec:
         One line for reports.
     start : float, optional
         Where a fit starts (default: geometric or arithmetic middle of the bounds).
+    grid : tuple of float
+        Values (in ``unit``) a multi-start search tries (:mod:`panto_mj.starts`);
+        force-unit values are relative to s = 1 N·mm before the common scaling.
     """
 
     name: str
@@ -45,6 +48,7 @@ class ParamSpec:
     log: bool = True
     doc: str = ""
     start: float | None = None
+    grid: tuple = ()
 
     def to_x(self, v):
         return np.log(v) if self.log else float(v)

@@ -13,7 +13,8 @@ class GripCompliance(Effect):
     doc = ("the grips are not rigid: the right grip (all the fiber ends and directions it clamps) "
            "moves as one body along x, tied to the machine's displacement u by a spring k_g (N/mm) "
            "that stands for both grips in series")
-    params = (ParamSpec("k_grip", "N/mm", 1e-3, 1e4, doc="series stiffness of the grips", start=5.0),)
+    params = (ParamSpec("k_grip", "N/mm", 1e-3, 1e4, doc="series stiffness of the grips", start=5.0,
+                        grid=(0.1, 1.0, 10.0)),)
 
     def apply(self, model, theta):
         lat = model.lattice

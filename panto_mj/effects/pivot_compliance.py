@@ -15,7 +15,8 @@ class PivotCompliance(Effect):
     doc = ("the pivots' flexural deformability (neglected in the paper): at every pivot the −45° "
            "fiber layer has its own point, tied to the +45° layer's by an isotropic spring k_p (N/mm); "
            "a camera sees the midpoint")
-    params = (ParamSpec("k_pivot", "N/mm", 1e-3, 1e5, doc="in-plane stiffness of a pivot between its layers", start=30.0),)
+    params = (ParamSpec("k_pivot", "N/mm", 1e-3, 1e5, doc="in-plane stiffness of a pivot between its layers", start=30.0,
+                        grid=(0.05, 0.5, 5.0)),)
 
     def apply(self, model, theta):
         lat = model.lattice

@@ -14,7 +14,8 @@ class PivotFriction(Effect):
     name = "pivot_friction"
     doc = ("dry friction in the pivots: a friction torque τ_f (N·mm) resists each quadrant angle's "
            "motion once it slips; rate-independent hysteresis, stuck states hold force in holds")
-    params = (ParamSpec("tau_f", "N·mm", 1e-5, 10.0, doc="friction torque per quadrant angle", start=0.005),)
+    params = (ParamSpec("tau_f", "N·mm", 1e-5, 10.0, doc="friction torque per quadrant angle", start=0.005,
+                        grid=(0.002, 0.01, 0.05)),)
     stateful = True
 
     def apply(self, model, theta):

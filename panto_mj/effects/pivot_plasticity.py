@@ -12,7 +12,8 @@ class PivotPlasticity(Effect):
     name = "pivot_plasticity"
     doc = ("pivot torsion yields: the shear spring s acts up to |σ − π/2 − θ_p| = ψ_y (rad), then the "
            "torque stays at s·ψ_y and the pivot takes a permanent set θ_p that remains after unloading")
-    params = (ParamSpec("psi_y", "rad", 1e-3, 1.5, doc="yield angle of the pivot shear spring", start=0.25),)
+    params = (ParamSpec("psi_y", "rad", 1e-3, 1.5, doc="yield angle of the pivot shear spring", start=0.25,
+                        grid=(0.05, 0.15, 0.4)),)
     stateful = True
 
     def apply(self, model, theta):

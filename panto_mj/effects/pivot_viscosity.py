@@ -12,7 +12,8 @@ class PivotViscosity(Effect):
     name = "pivot_viscosity"
     doc = ("rate-dependent pivot torsion: a dashpot c (N·mm·s/rad) in parallel with each pivot's "
            "shear spring; force grows with speed, loops open on unloading, force relaxes in holds")
-    params = (ParamSpec("c_visc", "N·mm·s/rad", 1e-4, 1e4, doc="pivot viscosity per quadrant angle", start=0.3),)
+    params = (ParamSpec("c_visc", "N·mm·s/rad", 1e-4, 1e4, doc="pivot viscosity per quadrant angle", start=0.3,
+                        grid=(0.1, 1.0, 10.0)),)
     stateful = True
     needs_time = True
 

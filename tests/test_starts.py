@@ -1,0 +1,65 @@
+"""Multi-start search: the common-scale homogeneity it relies on, and that it finds the right valley."""
+import numpy as np
+import pytest
+
+from panto_mj.effects import (GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity,
+                              ShearNonlinearity)
+from panto_mj.fit import fit
+from panto_mj.forward import Forward
+from panto_mj.lattice import paper_specimen
+from panto_mj.params import ModelSpec
+from panto_mj.recording import make_recording
+from panto_mj.starts import grid_starts, scalable, search
+from panto_mj.synthetic import synthetic_recording
+
+LAT = paper_specimen()
+BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
+
+
+def cycle(n=30, hold=6):
+    up = np.linspace(0, 12, n)
+    u = np.concatenate([up, np.full(hold, 12.0), up[::-1][1:]])
+    return u, np.arange(len(u)) * 1.0
+
+
+@pytest.mark.parametrize("eff,theta", [(GripCompliance(), {"k_grip": 0.5}), (PivotViscosity(), {"c_visc": 2.0}),
+                                       (PivotFriction(), {"tau_f": 0.02}), (PivotPlasticity(), {"psi_y": 0.15}),
+                                       (ShearNonlinearity(), {"kappa_shear": 3.0})],
+                         ids=lambda v: getattr(v, "name", ""))
+def test_scaling_every_force_parameter_scales_R_and_keeps_the_deformation(eff, theta):
+    """E is homogeneous of degree 1 in the force-unit parameters: R(cθ) = c·R(θ), positions unchanged."""
+    u, t = cycle()
+    spec = ModelSpec(LAT, u_max=12.0, effects=[eff])
+    fw = Forward(make_recording(LAT, u, np.zeros_like(u), t_s=t), spec)
+    th = {**BASE, **theta}
+    c = 2.7
+    th2 = {k: (v * c if scalable(next(p for p in spec.params if p.name == k)) else v) for k, v in th.items()}
+    p1, p2 = fw.predict(th), fw.predict(th2)
+    assert np.max(np.abs(p2.R - c * p1.R)) <= 1e-7 * np.max(np.abs(p2.R))
+    assert np.max(np.abs(p2.xy - p1.xy)) <= 1e-7
+
+
+def test_search_returns_the_exact_common_scale():
+    spec = ModelSpec(LAT, u_max=12.0)
+    u = np.linspace(0, 12, 40)
+    rec = synthetic_recording(spec, BASE, u, sigma_R=0.0, sigma_xy=0.0, nodes="none")
+    (chi2, th), = search([rec], spec, [{k: v / 3.0 for k, v in BASE.items()}], {"R_N": 0.002}, keep=1)
+    assert chi2 < 1e-6
+    assert th == pytest.approx(BASE, rel=1e-6)
+
+
+def test_grid_start_finds_a_strong_pivot_compliance_the_default_start_misses():
+    """Force and positions of a specimen with soft pivots (k_p = 0.1 N/mm, far from the 30 N/mm start)."""
+    eff = PivotCompliance()
+    spec = ModelSpec(LAT, u_max=12.0, effects=[eff])
+    truth = {**BASE, "k_pivot": 0.1}
+    rec = synthetic_recording(spec, truth, np.linspace(0, 12, 60), seed=3)
+    sigma = {"R_N": 0.002, "xy_mm": 0.05}
+    starts = grid_starts(spec)
+    assert len(starts) == 9 * len(eff.params[0].grid)
+    (c0, th0), = search([rec], spec, starts, sigma, keep=1)
+    res = fit([rec], spec, start=th0, max_nfev=20)
+    assert res.chi2 / res.dof < 1.2
+    assert abs(res.params["k_pivot"] - 0.1) < 3 * res.stderr["k_pivot"] + 0.01
+    default = fit([rec], spec, max_nfev=20)               # Eq. 16 path with k_p = 30 N/mm
+    assert default.chi2 > res.chi2
