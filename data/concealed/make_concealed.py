@@ -9,11 +9,20 @@ Every recording is a bias-extension test of a specimen with one effect of
 metadata reveal nothing; the answer key is written to ``--key`` (the tests
 keep it in tests/concealed_key.json).
 
-The truth is not produced the way the diagnosis fits: history and rate
-effects are integrated with 8 implicit sub-steps per sample interval (the
-fit takes one), and every truth is solved at the exact sample values by
-the arc-length continuation or the history solver, while the fit's elastic
-forward model solves a grid of 40 points and interpolates.
+The truth is not produced the way the diagnosis fits (which uses the
+reference solver on a 16-point grid per side with cubic interpolation,
+and one implicit step per sample):
+
+* elastic cases the MuJoCo twin can express exactly (no effect, grip
+  compliance, a local defect, the quartic shear law) are simulated in
+  MuJoCo (:mod:`panto_mj.mjcf` + :mod:`panto_mj.quasistatic`, settled at
+  every sample) — another code path and another solver; it agrees with the
+  reference model to ≤ 1e-5 N and 2e-4 mm, far below the noise;
+* the exponential axial law (MuJoCo holds it only to x⁴, an error of up to
+  1 σ) and pivot compliance (no MJCF form) are solved at the exact samples
+  by arc-length continuation (or Newton continuation into compression);
+* history and rate effects are integrated with 8 implicit sub-steps per
+  sample interval.
 """
 from __future__ import annotations
 
@@ -96,22 +105,31 @@ CASES = [
 ]
 
 
+MUJOCO_TRUTH = (type(None), GripCompliance, LocalDefect, ShearNonlinearity)
+
+
 def _truth(effect, theta, lat, u, t):
-    from panto_mj.forward import Forward
+    from panto_mj.forward import Forward, Prediction
     from panto_mj.history import solve_history
+    from panto_mj.mjcf import model_to_spec
+    from panto_mj.quasistatic import SimStatus, simulate
     from panto_mj.reference import solve_path
     spec = ModelSpec(lat, u_max=float(np.max(np.abs(u))), effects=[] if effect is None else [effect])
     model = spec.build(theta)
     probe = make_recording(lat, u, np.zeros_like(u), t_s=t)
     if spec.stateful:
         return solve_history(model, probe, substeps=8)
+    if isinstance(effect, MUJOCO_TRUTH):
+        sim = simulate(model_to_spec(model), lams=tuple(u / spec.u_max), u_max_mm=spec.u_max)
+        if sim.status is not SimStatus.SETTLED:
+            raise RuntimeError(f"MuJoCo truth did not settle: {sim.message}")
+        return Prediction(np.asarray(sim.R, float), sim.main_xy)
     if np.any(u < 0):        # excursions into compression: the path-independent model, exact at the samples
         return Forward(probe, spec, max_points=10**6).predict(theta)
     # elastic: arc-length path through every distinct sample value, no interpolation
     lam = np.unique(u[u > 0]) / spec.u_max
     res = solve_path(model, lams=np.concatenate([[0.0], lam]), method="riks", raise_on_failure=True)
     idx = np.searchsorted(np.concatenate([[0.0], lam]), u / spec.u_max)
-    from panto_mj.forward import Prediction
     return Prediction(res.R[idx], res.main_xy[idx])
 
 
