@@ -53,6 +53,16 @@ class ViscousAngle(Angle):
     def end_step(self, X):
         pass
 
+    def get_state(self):
+        """The family's own history variables: none (its memory is the previous configuration,
+        which the stepper passes to :meth:`begin_step`); an empty array."""
+        return np.zeros(0)
+
+    def set_state(self, z):
+        """Inverse of :meth:`get_state` (accepts only an empty array)."""
+        if np.size(z):
+            raise ValueError(f"ViscousAngle has no state variables; got {np.size(z)} values")
+
 
 @dataclass
 class PrandtlAngle(Angle):
@@ -87,4 +97,16 @@ class PrandtlAngle(Angle):
         x = np.remainder(_angle(self, X) - self.rest + np.pi, 2 * np.pi) - np.pi
         over = np.abs(x) - self.x_yield
         self.slip = self.slip + np.where(over > 0, np.sign(x) * over, 0.0)
+        self.rest = self.rest0 + self.slip
+
+    def get_state(self):
+        """The history variables: a copy of the slider positions θ_p (n,), rad."""
+        return np.array(self.slip, float)
+
+    def set_state(self, z):
+        """Set the slider positions θ_p (n,), rad (and the rest angle Δ₀ + θ_p with them)."""
+        z = np.asarray(z, float)
+        if z.shape != (len(self.k),):
+            raise ValueError(f"PrandtlAngle state has {len(self.k)} slider positions; got shape {z.shape}")
+        self.slip = z.copy()
         self.rest = self.rest0 + self.slip

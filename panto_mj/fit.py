@@ -16,8 +16,12 @@ trajectories of a MuJoCo model's own dynamics and parameters of its MJCF,
 which suits the MuJoCo forward model but not the reference solver, and
 ``mujoco.minimize`` adds nothing SciPy lacks for a 3–6 parameter problem
 while SciPy returns the Jacobian we need for standard errors and lets us
-supply a warm-started finite-difference Jacobian (1–2 Newton loops per point
-instead of a full path), which is what makes a fit take seconds.
+supply our own Jacobian.  With the reference solver that Jacobian is the
+forward sensitivity of the converged solution (:meth:`Forward.jacobian`:
+one factorisation of the tangent per point, no solve per parameter);
+forward models without it (the MuJoCo twin) get a warm-started
+finite-difference Jacobian (1–2 Newton loops per point instead of a full
+path).
 
 The elastic model is path-independent: loading, unloading and holds in u(t)
 are predicted identically at equal u.  Rate and history effects enter
@@ -34,7 +38,7 @@ from scipy.optimize import least_squares
 
 from .errors import InputError
 from .estimates import eq16
-from .forward import Forward, ForwardError
+from .forward import Forward, ForwardError, SensitivityError
 from .params import ModelSpec
 
 __all__ = ["FitStatus", "FitResult", "fit", "Channel"]
@@ -75,7 +79,9 @@ class FitResult:
     ``params`` and ``stderr`` are dicts name → value in the units of
     ``units``; ``corr`` the correlation matrix of the fitted parameters
     (order ``names``); ``rms`` the residual RMS per channel (N, mm);
-    ``chi2_dof`` is None when a σ had to be estimated.
+    ``chi2_dof`` is None when a σ had to be estimated; ``n_solves`` counts
+    forward solves (one per recording per call), ``n_sensitivities`` forward
+    sensitivity passes (:meth:`panto_mj.forward.Forward.jacobian`, no solve).
     """
 
     params: dict
@@ -99,6 +105,7 @@ class FitResult:
     channels: list = field(default_factory=list, repr=False)
     spec: ModelSpec = field(default=None, repr=False)
     residuals: np.ndarray = field(default=None, repr=False)
+    n_sensitivities: int = 0
 
     def to_json(self) -> dict:
         return {
@@ -108,7 +115,8 @@ class FitResult:
             "correlation": {"names": self.names, "matrix": np.round(self.corr, 6).tolist()},
             "rms": self.rms, "chi2": self.chi2, "dof": self.dof, "chi2_dof": self.chi2_dof,
             "sigma": self.sigma, "sigma_estimated": self.sigma_estimated,
-            "n_forward_solves": self.n_solves, "seconds": round(self.seconds, 3),
+            "n_forward_solves": self.n_solves, "n_sensitivity_passes": self.n_sensitivities,
+            "seconds": round(self.seconds, 3),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
@@ -140,6 +148,12 @@ def _pred_values(ch, pred):
     return arr[ch.where]
 
 
+def _sens_values(ch, sens):
+    """Rows (len(ch.data), k) of a Sensitivity for a channel's samples (N or mm per unit of θ)."""
+    arr = sens.R if ch.name == "R_N" else sens.xy
+    return arr[ch.where]
+
+
 def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: dict | None = None,
         young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None,
         forward=Forward) -> FitResult:
@@ -164,7 +178,11 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     forward : class
         Forward model, ``forward(recording, spec)`` with ``predict(theta, warm)``:
         :class:`panto_mj.forward.Forward` (the reference solver, default) or
-        the MuJoCo twin's (:mod:`panto_mj.mujoco_forward`).
+        the MuJoCo twin's (:mod:`panto_mj.mujoco_forward`).  When its
+        instances have ``analytic_jacobian`` true, the Jacobian comes from
+        ``jacobian(theta, names, base)`` (sensitivities, no solve per
+        parameter); otherwise, or when that raises SensitivityError, from
+        finite differences of warm-started solves.
     """
     t0 = time.perf_counter()
     recs = list(recordings)
@@ -186,7 +204,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
     fwds = [forward(r, spec) for r in recs]
-    counter = {"solves": 0}
+    use_sens = all(getattr(f, "analytic_jacobian", False) for f in fwds)
+    counter = {"solves": 0, "sensitivities": 0}
     stages = {}
 
     def predict_all(theta, warm=None):
@@ -246,9 +265,28 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
                      ", ".join(f"{k}={v:.5g}" for k, v in th_of(x).items()))
         return r
 
+    names = [p.name for p in free]
+
+    def jac_sens(x, base):
+        """∂r/∂x from the forward sensitivities: dr/dθ (per channel, /σ) times dθ/dx (θ for log-parameters)."""
+        th = th_of(x)
+        sens = [f.jacobian(th, names, b) for f, b in zip(fwds, base)]
+        counter["sensitivities"] += len(fwds)
+        dth_dx = np.array([th[p.name] if p.log else 1.0 for p in free])
+        J = np.concatenate([_sens_values(c, sens[c.rec]) / sig[id(c)] for c in chans]) * dth_dx
+        if not np.all(np.isfinite(J)):
+            raise SensitivityError("non-finite sensitivities")
+        return J
+
     def jac(x):
         key = x.tobytes()
         base = cache.get(key) or predict_all(th_of(x))
+        if use_sens:
+            try:
+                return jac_sens(x, base)
+            except SensitivityError as exc:
+                log.append({"params": th_of(x), "cost": None,
+                            "note": f"sensitivities failed ({exc}); finite-difference Jacobian"})
         r0 = resid(x, base)
         J = np.empty((len(r0), len(x)))
         warm = base
@@ -313,7 +351,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         names=[q.name for q in free], corr=corr, rms=rms, chi2=chi2, dof=dof,
         chi2_dof=None if estimated else chi2 / dof, sigma=sigma_used, sigma_estimated=estimated,
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
-        stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r)
+        stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
+        n_sensitivities=counter["sensitivities"])
 
 
 def _default(p):
