@@ -1,9 +1,12 @@
 """Blind discovery on the concealed recordings: confusion matrix, accuracy, parameter errors.
 
-    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json]
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling]
 
 Runs ``diagnose`` on every recording of data/concealed/ without looking at
-the answer key, then compares with tests/concealed_key.json.
+the answer key, then compares with tests/concealed_key.json, and prints the
+time per recording by lattice (target: ≤ 2 min for the paper specimen on
+2 cores).  ``--scaling`` also diagnoses larger lattices (the shipped 20×3
+recording and a synthetic 20×3 one with grip compliance) and reports time.
 """
 from __future__ import annotations
 
@@ -12,6 +15,8 @@ import json
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -25,7 +30,10 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated recording names")
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--scaling", action="store_true", help="also time diagnoses of 20x3 recordings")
     args = ap.parse_args()
+    if args.scaling:
+        scaling(args.jobs)
     recs = sorted(p.with_suffix("") for p in (ROOT / "data" / "concealed").glob("rec_*.csv"))
     if args.only:
         keep = set(args.only.split(","))
@@ -66,8 +74,35 @@ def main():
             print(f"{n:>10} {k['verdict']:>20} {r['verdict']:>20} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
                   f"{err} {chi:8.3f} {r['seconds']:5.0f}")
+    print("\ntime per recording (s) by lattice:")
+    by = {}
+    for n, r in results.items():
+        lat = key[n]["lattice"]
+        by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
+    for lat, ts in sorted(by.items()):
+        print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def scaling(jobs):
+    """Diagnosis time on larger lattices."""
+    from panto_mj.effects import GripCompliance
+    from panto_mj.lattice import Lattice
+    from panto_mj.params import ModelSpec
+    from panto_mj.synthetic import synthetic_recording
+    lat = Lattice(20, 3, 13.0, 4)
+    u = np.linspace(0, 12, 80)
+    rows = [("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),
+            ("20x3 grip compliance 0.5 N/mm", synthetic_recording(
+                ModelSpec(lat, u_max=12.0, effects=[GripCompliance()]),
+                {"a": 6.5, "b": 2.0, "s": 2.2, "k_grip": 0.5}, u, seed=5))]
+    print(f"{'recording':>32} {'dofs':>6} {'verdict':>18} {'s':>6}")
+    for name, rec in rows:
+        t0 = time.perf_counter()
+        d = diagnose([rec], jobs=jobs)
+        dofs = ModelSpec(rec.lattice, u_max=12.0).build({"a": 1, "b": 1, "s": 1}).n
+        print(f"{name:>32} {dofs:>6} {d.report['verdict']:>18} {time.perf_counter() - t0:6.0f}", flush=True)
 
 
 if __name__ == "__main__":

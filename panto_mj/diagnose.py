@@ -10,7 +10,9 @@
    over the places tested), and whiteness (lag-1 autocorrelation z = ρ√n).
 4. **Explain.**  Every candidate effect (:mod:`panto_mj.effects`; defect
    locations screened by a one-parameter fit) is fitted with the base
-   parameters, on a training split of the samples; selection uses the BIC
+   parameters, on a training split of the samples — screened by short fits
+   from the two best points of a multi-start grid (:mod:`panto_mj.starts`),
+   then the three best refitted from two starts each; selection uses the BIC
    and the χ² of the held-out samples.  The verdict is ``none`` when the
    base model fits to noise, ``unexplained`` when no candidate is both
    decisively better (ΔBIC < −10, held-out χ² lower) and adequate (χ²/dof
