@@ -38,7 +38,8 @@ from scipy.optimize import least_squares
 
 from .errors import InputError
 from .estimates import eq16
-from .forward import Forward, ForwardError, SensitivityError
+from .forward import Forward, ForwardError
+from .sensitivity import SensitivityError
 from .params import ModelSpec
 
 __all__ = ["FitStatus", "FitResult", "fit", "Channel"]

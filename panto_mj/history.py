@@ -26,6 +26,8 @@ import copy
 import numpy as np
 
 from .errors import InputError
+from .sensitivity import (REL_STEP, Sensitivity, SensitivityError, _Assembly, _check_converged, _factor,
+                          _main_change, _perturbed)
 from .solvers import factorize
 
 __all__ = ["solve_history", "history_jacobian", "HistoryError"]
@@ -234,9 +236,6 @@ def history_jacobian(spec, theta, names, recording, base, rel_step=None):
         ``get_state``/``set_state``, a tangent is singular, or replaying the
         increments does not reproduce equilibria and ``base.R``.
     """
-    from .forward import (REL_STEP, Sensitivity, SensitivityError, _Assembly, _check_converged, _factor,
-                          _main_change, _perturbed)
-
     rel_step = REL_STEP if rel_step is None else rel_step
     steps = getattr(base, "steps", None)
     n_samples = len(recording.u_mm)

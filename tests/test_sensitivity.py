@@ -4,7 +4,8 @@ import pytest
 
 from panto_mj.effects import GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity
 from panto_mj.fit import fit
-from panto_mj.forward import Forward, Prediction, SensitivityError
+from panto_mj.forward import Forward, Prediction
+from panto_mj.sensitivity import SensitivityError
 from panto_mj.history import history_jacobian
 from panto_mj.lattice import paper_specimen
 from panto_mj.params import ModelSpec
@@ -139,14 +140,14 @@ def test_bisected_increments_are_replayed(monkeypatch):
 @pytest.mark.parametrize("case", ["base", "plasticity"])
 def test_sparse_family_tangents_give_the_same_sensitivities(case, monkeypatch):
     """Large models assemble the family tangents as sparse matrices; the result is the same."""
-    import panto_mj.forward as fwd
+    import panto_mj.sensitivity as sens
 
     effects, extra = CASES[case]
     fw = _forward(effects)
     theta = {**BASE, **extra}
     base = fw.predict(theta)
     dense = fw.jacobian(theta, list(theta), base)
-    monkeypatch.setattr(fwd._Assembly, "DENSE_UP_TO", 0)
+    monkeypatch.setattr(sens._Assembly, "DENSE_UP_TO", 0)
     sparse = fw.jacobian(theta, list(theta), base)
     for a, b in ((sparse.R, dense.R), (sparse.xy, dense.xy)):          # equal up to round-off
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-9 * np.max(np.abs(b)))
