@@ -108,3 +108,11 @@ def test_non_convergence_keeps_the_last_good_point_and_says_why():
     with pytest.raises(SolveError) as ei:
         solve_path(model, 10, "riks", opts=opts, raise_on_failure=True)
     assert np.all(np.isfinite(ei.value.result.R))
+
+
+def test_blas_is_limited_to_one_thread_after_import():
+    """Many small factorisations: BLAS threads only add contention (see panto_mj/__init__.py)."""
+    import panto_mj  # noqa: F401
+    from threadpoolctl import threadpool_info
+    blas = [p for p in threadpool_info() if p.get("user_api") == "blas"]
+    assert blas and all(p["num_threads"] == 1 for p in blas)
