@@ -27,7 +27,7 @@ from panto_mj.recording import read_recording  # noqa: E402
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--only", default="", help="comma-separated recording names")
+    ap.add_argument("--only", default="", help="comma-separated recording names ('-' for none)")
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--scaling", action="store_true", help="also time diagnoses of 20x3 recordings")
@@ -47,6 +47,8 @@ def main():
                               "base_fit": d.report["base_fit"], "located": d.report["located"]}
         print(f"  {path.name}: {d.report['verdict']} ({results[path.name]['seconds']:.0f} s)", file=sys.stderr,
               flush=True)
+    if not results:
+        return
     key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
     names = sorted({key[n]["verdict"] for n in results} | {r["verdict"] for r in results.values()})
     conf = {t: {p: 0 for p in names} for t in names}
