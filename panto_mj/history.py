@@ -26,8 +26,7 @@ import copy
 import numpy as np
 
 from .errors import InputError
-from .sensitivity import (REL_STEP, Sensitivity, SensitivityError, _Assembly, _check_converged, _factor,
-                          _main_change, _perturbed)
+from .sensitivity import REL_STEP, Sensitivity, SensitivityError, _Assembly, _main_change, _perturbed
 from .solvers import factorize
 
 __all__ = ["solve_history", "history_jacobian", "HistoryError"]
@@ -271,11 +270,7 @@ def history_jacobian(spec, theta, names, recording, base, rel_step=None):
         for i in st:
             m.families[i].begin_step(Xp, dt)
         X = m.positions(q, lb)
-        evs = [f.evaluate(X, True) for f in m.families]
-        ops = asm.operators([e[2] for e in evs])
-        solve = _factor(asm.total(ops), f"sample {i_s}, λ = {lb:.6g}")
-        base_f = [asm.force(i, e[1]) for i, e in enumerate(evs)]
-        _check_converged(base_f, f"sample {i_s}, λ = {lb:.6g}")
+        evs, ops, solve, base_f = asm.at(m, X, f"sample {i_s}, λ = {lb:.6g}")
         linP = [(Kf @ P, rf @ P) for Kf, rf in ops]
         rhs = np.zeros((n, k))
         Rpre = np.zeros((nf, k))

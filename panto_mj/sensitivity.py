@@ -130,6 +130,18 @@ class _Assembly:
                                   rows=rows, cols=cols,
                                   key=rows.astype(np.int64) * n + cols, rpair=rpair, rw=rw, rcol=rcol))
 
+    def at(self, model, X, where):
+        """At converged positions X (mm): element evaluations, family operators, K⁻¹· and family forces.
+
+        Raises SensitivityError when X is not an equilibrium or K is singular (``where`` names the point).
+        """
+        evs = [f.evaluate(X, True) for f in model.families]
+        ops = self.operators([e[2] for e in evs])
+        solve = _factor(self.total(ops), where)
+        forces = [self.force(i, e[1]) for i, e in enumerate(evs)]
+        _check_converged(forces, where)
+        return evs, ops, solve, forces
+
     def force(self, i, g):
         """Residual (n,) and reaction (N) of family ``i`` from its element gradients g (ne, m)."""
         mp = self.maps[i]
@@ -227,11 +239,7 @@ class _Linearization:
         m, asm, perts = self.model, self.asm, self.perts
         k = len(perts)
         X = m.positions(q, lam)
-        evs = [f.evaluate(X, True) for f in m.families]
-        ops = asm.operators([e[2] for e in evs])
-        solve = _factor(asm.total(ops), f"λ = {lam:.6g}")
-        base = [asm.force(i, e[1]) for i, e in enumerate(evs)]
-        _check_converged(base, f"λ = {lam:.6g}")
+        evs, ops, solve, base = asm.at(m, X, f"λ = {lam:.6g}")
         rhs = np.zeros((m.n, k))
         Rx = np.zeros(k)
         for j, p in enumerate(perts):

@@ -10,7 +10,7 @@ from panto_mj.diagnose import FORMAT, diagnose, estimate_sigma
 from panto_mj.effects import GripCompliance, LocalDefect
 from panto_mj.lattice import Lattice, paper_specimen
 from panto_mj.params import ModelSpec
-from panto_mj.recording import make_recording, read_recording, write_recording
+from panto_mj.recording import read_recording, write_recording
 from panto_mj.synthetic import synthetic_recording
 
 ROOT = Path(__file__).resolve().parents[1]
