@@ -960,6 +960,15 @@ def to_xml(spec: mujoco.MjSpec) -> str:
     spec.compile()
     root = ET.fromstring(spec.to_xml())
     num = lambda v: " ".join(repr(float(x)) for x in np.atleast_1d(v))
+
+    def put(el, obj, always, nonzero):
+        """Write attributes ``always``, and ``nonzero`` where any of their values is not 0."""
+        for a in always:
+            el.set(a, num(getattr(obj, a)))
+        for a in nonzero:
+            v = getattr(obj, a)
+            if np.any(np.asarray(v) != 0):
+                el.set(a, num(v))
     bodies = {b.name: b for b in spec.bodies if b.name}
     joints = {j.name: j for j in spec.joints if j.name}
     sites = {x.name: x for x in spec.sites if x.name}
@@ -973,30 +982,14 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             el.set("pos", num(b.pos))
             el.set("quat", num(b.quat))
         elif el.tag == "joint" and name in joints and el.get("joint") is None:
-            j = joints[name]
-            el.set("pos", num(j.pos))
-            el.set("axis", num(j.axis))
-            if np.any(np.asarray(j.stiffness) != 0):
-                el.set("stiffness", num(j.stiffness))
-            if j.springref != 0:
-                el.set("springref", num(j.springref))
-            if j.armature != 0:
-                el.set("armature", num(j.armature))
-            if np.any(np.asarray(j.damping) != 0):
-                el.set("damping", num(j.damping))
+            put(el, joints[name], ("pos", "axis"), ("stiffness", "springref", "armature", "damping"))
         elif el.tag == "site" and name in sites:
             el.set("pos", num(sites[name].pos))
         elif el.tag == "text" and el.text and el.get("data") is None:
             el.set("data", el.text.strip())     # CDATA does not survive ElementTree
             el.text = None
         elif el.tag == "fixed" and name in tendons:
-            t = tendons[name]
-            el.set("stiffness", num(t.stiffness))
-            el.set("springlength", num(t.springlength))
-            if np.any(np.asarray(t.damping) != 0):
-                el.set("damping", num(t.damping))
-            if t.frictionloss != 0:
-                el.set("frictionloss", num(t.frictionloss))
+            put(el, tendons[name], ("stiffness", "springlength"), ("damping", "frictionloss"))
     ET.indent(root, "  ")
     return ET.tostring(root, encoding="unicode") + "\n"
 

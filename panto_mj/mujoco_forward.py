@@ -241,14 +241,7 @@ class MujocoForward(Forward):
         while True:
             R_guess = None
             if len(hist) >= 2:
-                (l1, s1), (l2, s2) = hist[-2], hist[-1]
-                sim.restore(s2)
-                w = (lam - l2) / (l2 - l1)
-                sim.d.qpos[:] = s2[0] + w * (s2[0] - s1[0])
-                sim.d.qvel[:] = 0.0
-                if len(sim.C):
-                    sim.m.eq_data[sim.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
-                R_guess = s2[3] + w * (s2[3] - s1[3])
+                R_guess = sim.secant(hist, lam)
             else:
                 sim.restore(hist[0][1])
                 try:

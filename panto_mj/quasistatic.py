@@ -430,6 +430,21 @@ class Simulator:
                 return n, res, "stalled"
         return n, res, "max_steps"
 
+    def secant(self, hist, lam):
+        """Start from the secant extrapolation to ``lam`` of the last two settled states in ``hist``
+        ((λ, state) pairs): positions and connect anchors extrapolated, velocities zeroed.
+        Returns the extrapolated grip reaction (N), or None when the two λ coincide."""
+        (l1, s1), (l2, s2) = hist[-2], hist[-1]
+        self.restore(s2)
+        if abs(l2 - l1) <= 1e-15:
+            return None
+        w = (lam - l2) / (l2 - l1)
+        self.d.qpos[:] = s2[0] + w * (s2[0] - s1[0])
+        self.d.qvel[:] = 0.0
+        if len(self.C):
+            self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
+        return s2[3] + w * (s2[3] - s1[3])
+
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
         d, m = self.d, self.m
@@ -497,15 +512,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         while True:
             R_guess = None
             if options.predictor == "secant" and len(hist) >= 2:
-                (l1, s1), (l2, s2) = hist[-2], hist[-1]
-                sim.restore(s2)
-                if abs(l2 - l1) > 1e-15:
-                    w = (lam - l2) / (l2 - l1)
-                    sim.d.qpos[:] = s2[0] + w * (s2[0] - s1[0])
-                    sim.d.qvel[:] = 0.0
-                    if len(sim.C):
-                        sim.m.eq_data[sim.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
-                    R_guess = s2[3] + w * (s2[3] - s1[3])
+                R_guess = sim.secant(hist, lam)
             elif options.predictor == "secant" and k == 0 and not np.any(hist[0][1][0]):
                 # first point from the reference pose: an affine stretch along x as the guess
                 sim.restore(hist[0][1])
