@@ -183,6 +183,16 @@ class Dynamics:
                 raise MjcfError(f"dynamics {k} = {v!r}: must be a finite number > 0")
 
 
+def _set_options(o, dyn: Dynamics) -> None:
+    """Integrator, solver and flags of ``dyn`` on an ``MjModel.opt`` or an ``MjSpec.option`` (same fields)."""
+    o.timestep = dyn.timestep_s
+    o.integrator = mujoco.mjtIntegrator.mjINT_DISCRETE
+    o.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    o.iterations = int(dyn.solver_iterations)
+    o.tolerance = dyn.solver_tolerance
+    o.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT) | int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+
+
 def apply_dynamics(m: mujoco.MjModel, dyn: Dynamics, grip_dof: int | None = None,
                    grip_act: int | None = None, stiffness=None) -> None:
     """Set integrator, solver, per-dof armature and damping and connect softness of a compiled twin.
@@ -191,13 +201,7 @@ def apply_dynamics(m: mujoco.MjModel, dyn: Dynamics, grip_dof: int | None = None
     (armature changes the constants).  ``stiffness``: precomputed
     ``dof_stiffness(m, parts=True)``.
     """
-    o = m.opt
-    o.timestep = dyn.timestep_s
-    o.integrator = mujoco.mjtIntegrator.mjINT_DISCRETE
-    o.solver = mujoco.mjtSolver.mjSOL_NEWTON
-    o.iterations = int(dyn.solver_iterations)
-    o.tolerance = dyn.solver_tolerance
-    o.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT) | int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+    _set_options(m.opt, dyn)
     kd, kj, kt = stiffness if stiffness is not None else dof_stiffness(m, parts=True)
     h2 = dyn.timestep_s ** 2
     # free-root rotations (no joint spring, stiffness all in tendons) get
@@ -757,12 +761,7 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
     spec.compiler.autolimits = True
     opt = spec.option
     opt.gravity = [0.0, 0.0, 0.0]
-    opt.timestep = dynamics.timestep_s
-    opt.integrator = mujoco.mjtIntegrator.mjINT_DISCRETE
-    opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
-    opt.iterations = int(dynamics.solver_iterations)
-    opt.tolerance = dynamics.solver_tolerance
-    opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT) | int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+    _set_options(opt, dynamics)
     opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_ENERGY)
     spec.stat.extent = float(max(lat.nx, 2 * lat.ny) * lat.pitch_mm)
     spec.stat.center = [lat.nx * lat.pitch_mm / 2, 0.0, 0.0]
