@@ -21,8 +21,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from panto_mj.diagnose import diagnose  # noqa: E402
-from panto_mj.recording import read_recording  # noqa: E402
+from panto_mj.discover.diagnose import diagnose  # noqa: E402
+from panto_mj.io.recording import read_recording  # noqa: E402
 
 
 def main():
@@ -89,10 +89,10 @@ def main():
 
 def scaling(jobs):
     """Diagnosis time on larger lattices."""
-    from panto_mj.effects import GripCompliance
-    from panto_mj.lattice import Lattice
-    from panto_mj.params import ModelSpec
-    from panto_mj.synthetic import synthetic_recording
+    from panto_mj.model.effects import GripCompliance
+    from panto_mj.model.lattice import Lattice
+    from panto_mj.model.params import ModelSpec
+    from panto_mj.identify.synthetic import synthetic_recording
     lat = Lattice(20, 3, 13.0, 4)
     u = np.linspace(0, 12, 80)
     rows = [("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),

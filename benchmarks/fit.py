@@ -2,8 +2,8 @@
 
     python benchmarks/fit.py [--recording data/paper_like.csv] [--json out.json]
 
-Rows: ``reference`` (panto_mj.forward.Forward, the Newton solver) and
-``mujoco`` (panto_mj.mujoco_forward.MujocoForward, the quasi-static MuJoCo
+Rows: ``reference`` (panto_mj.identify.forward.Forward, the Newton solver) and
+``mujoco`` (panto_mj.identify.mujoco_forward.MujocoForward, the quasi-static MuJoCo
 twin compiled once, stiffnesses updated in place, warm-started).  Target:
 the MuJoCo fit in ≤ 30 s.
 """
@@ -15,16 +15,16 @@ import sys
 import time
 from pathlib import Path
 
-# benchmarks/mujoco.py would shadow MuJoCo: keep this folder off the path
+# keep this folder off the path (scripts here must not shadow installed packages)
 _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 ROOT = _HERE.parent
 sys.path.insert(0, str(ROOT))
 
-from panto_mj.fit import fit  # noqa: E402
-from panto_mj.forward import Forward  # noqa: E402
-from panto_mj.mujoco_forward import MujocoForward  # noqa: E402
-from panto_mj.recording import read_recording  # noqa: E402
+from panto_mj.identify.fit import fit  # noqa: E402
+from panto_mj.identify.forward import Forward  # noqa: E402
+from panto_mj.identify.mujoco_forward import MujocoForward  # noqa: E402
+from panto_mj.io.recording import read_recording  # noqa: E402
 
 
 def main():

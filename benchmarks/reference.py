@@ -21,9 +21,9 @@ def one(nx, ny, points, method):
     import resource
     import time
 
-    from panto_mj.lattice import Lattice
+    from panto_mj.model.lattice import Lattice
     from panto_mj.model import build_model
-    from panto_mj.reference import solve_path
+    from panto_mj.solve.reference import solve_path
 
     model = build_model(Lattice(nx, ny, 13.0, 4), (6.5, 2.0, 2.2))
     solve_path(build_model(Lattice(2, 1, 13.0, 4)), 2)          # warm-up (imports, caches)

@@ -28,15 +28,15 @@ CASES = [("model.xml", 50, (1280, 720), "gif"), ("reference", 50, (1280, 720), "
 def one(source, frames, w, h, fmt):
     import time
     t0 = time.perf_counter()
-    from panto_mj.lattice import paper_specimen
-    from panto_mj.render import BEST_FIT, render_history
+    from panto_mj.model.lattice import paper_specimen
+    from panto_mj.viz.render import BEST_FIT, render_history
     with tempfile.TemporaryDirectory() as tmp:
         if source == "model.xml":
-            from panto_mj.mjcf import generate, write_model
+            from panto_mj.twin import generate, write_model
             src = str(write_model(generate(paper_specimen(), *BEST_FIT), Path(tmp) / "model.xml"))
         elif source == "reference":
             from panto_mj.model import build_model
-            from panto_mj.reference import solve_path
+            from panto_mj.solve.reference import solve_path
             src = solve_path(build_model(paper_specimen(), BEST_FIT), frames - 1, "riks")
         else:
             src = str(ROOT / "data" / "paper_like.csv")

@@ -4,7 +4,7 @@
 
 Each recording is a synthetic bias-extension test in the panto-recording/1
 format (shared/recording-format.md): the noise-free values come from the
-reference Piola–Hencky model (:func:`panto_mj.reference.solve_path`, Newton
+reference Piola–Hencky model (:func:`panto_mj.solve.reference.solve_path`, Newton
 displacement control, cosine bending, u_max = 12 mm) evaluated at exactly the
 sampled grip displacements, then Gaussian noise of known σ is added and the
 values are rounded to the stated instrument resolution.  See data/README.md.
@@ -23,10 +23,10 @@ try:
 except ImportError:  # run as a script from a checkout: the package sits next to data/
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from panto_mj.lattice import Lattice  # noqa: E402
+from panto_mj.model.lattice import Lattice  # noqa: E402
 from panto_mj.model import build_model  # noqa: E402
-from panto_mj.recording import make_recording, write_recording  # noqa: E402
-from panto_mj.reference import solve_path  # noqa: E402
+from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
+from panto_mj.solve.reference import solve_path  # noqa: E402
 
 __all__ = ["TRUTH", "SIGMA", "U_MAX_MM", "SPEED_MM_S", "N_SAMPLES", "DATASETS", "make_all",
            "make_one", "sample_u", "truth_path"]
@@ -102,7 +102,7 @@ def make_one(name: str, outdir, cache=None):
     a, b, s = TRUTH
     desc = (f"Synthetic bias-extension test of the {lat.nx}x{lat.ny} lattice (pitch {lat.pitch_mm:g} mm, "
             f"{lat.subdivisions} links per fiber segment), made by data/make_data.py. Noise-free values: "
-            f"the reference Piola-Hencky model (panto_mj.reference.solve_path, Newton, cosine bending, "
+            f"the reference Piola-Hencky model (panto_mj.solve.reference.solve_path, Newton, cosine bending, "
             f"u_max = {U_MAX_MM:g} mm) with the seed paper's best fit a = {a} N/mm, b = {b} N*mm, "
             f"s = {s} N*mm, evaluated at exactly the sampled u. Monotonic loading from u = 0 to "
             f"{U_MAX_MM:g} mm at a constant {SPEED_MM_S:g} mm/s, {N_SAMPLES} samples. Gaussian noise "

@@ -14,3 +14,7 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 from threadpoolctl import threadpool_limits as _limits  # noqa: E402
 
 _limits(int(_n), user_api="blas")       # for this one, if numpy is already loaded
+
+from . import _legacy  # noqa: E402
+
+_legacy.install()       # old flat module paths (panto_mj.mjcf, panto_mj.fit, …) still import

@@ -1,13 +1,13 @@
-"""Tests of panto_mj.abacus and ``panto-mj abacus``: physics of the R(λ) families, not snapshots."""
+"""Tests of panto_mj.identify.abacus and ``panto-mj abacus``: physics of the R(λ) families, not snapshots."""
 import csv
 
 import numpy as np
 import pytest
 
-import panto_mj.abacus as abacus_mod
-from panto_mj.abacus import AbacusError, SweepError, parse_values, sweep, sweep_values
+import panto_mj.identify.abacus as abacus_mod
+from panto_mj.identify.abacus import AbacusError, SweepError, parse_values, sweep, sweep_values
 from panto_mj.cli import main
-from panto_mj.lattice import paper_specimen
+from panto_mj.model.lattice import paper_specimen
 from panto_mj.model import Stiffness
 
 LAT = paper_specimen()
@@ -99,7 +99,7 @@ def _fail_at(monkeypatch, param, value):
     def fake(model, points, method):
         res = real(model, points, method)
         if np.isclose(model.meta[{"a": "a_N_per_mm", "b": "b_Nmm", "s": "s_Nmm"}[param]], value):
-            from panto_mj.solvers import Status
+            from panto_mj.solve.solvers import Status
             keep = slice(0, 4)
             res.lam, res.u_mm, res.R = res.lam[keep], res.u_mm[keep], res.R[keep]
             res.status, res.message = Status.MAX_ITERATIONS, "no equilibrium near λ = 0.4 (test)"

@@ -7,11 +7,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from panto_mj import mjcf
-from panto_mj.calibrate import check, read_stiffness, twin_to_model
+import panto_mj.twin as mjcf
+from panto_mj.twin.calibrate import check, read_stiffness, twin_to_model
 from panto_mj.cli import main
-from panto_mj.lattice import Lattice, paper_specimen
-from panto_mj.laws import Cosine
+from panto_mj.model.lattice import Lattice, paper_specimen
+from panto_mj.model.laws import Cosine
 from panto_mj.model import build_model
 
 BEST = (6.5, 2.0, 2.2)

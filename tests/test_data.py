@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from panto_mj.model import build_model
-from panto_mj.recording import read_recording
-from panto_mj.reference import solve_path
+from panto_mj.io.recording import read_recording
+from panto_mj.solve.reference import solve_path
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 TRUTH = (6.5, 2.0, 2.2)  # a N/mm, b N·mm, s N·mm, as stated in data/README.md

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from panto_mj.cli import main
-from panto_mj.diagnose import FORMAT, diagnose, estimate_sigma
-from panto_mj.effects import GripCompliance, LocalDefect
-from panto_mj.lattice import Lattice, paper_specimen
-from panto_mj.params import ModelSpec
-from panto_mj.recording import read_recording, write_recording
-from panto_mj.synthetic import synthetic_recording
+from panto_mj.discover.diagnose import FORMAT, diagnose, estimate_sigma
+from panto_mj.model.effects import GripCompliance, LocalDefect
+from panto_mj.model.lattice import Lattice, paper_specimen
+from panto_mj.model.params import ModelSpec
+from panto_mj.io.recording import read_recording, write_recording
+from panto_mj.identify.synthetic import synthetic_recording
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}

@@ -2,12 +2,12 @@
 import numpy as np
 import pytest
 
-from panto_mj.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance, PivotFriction,
+from panto_mj.model.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance, PivotFriction,
                               PivotPlasticity, PivotViscosity, ShearNonlinearity)
-from panto_mj.forward import Forward
-from panto_mj.lattice import paper_specimen
-from panto_mj.params import ModelSpec
-from panto_mj.recording import make_recording
+from panto_mj.identify.forward import Forward
+from panto_mj.model.lattice import paper_specimen
+from panto_mj.model.params import ModelSpec
+from panto_mj.io.recording import make_recording
 
 LAT = paper_specimen()
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
@@ -62,7 +62,7 @@ def test_each_effect_vanishes_in_its_limit(eff, theta):
 
 
 def test_history_solver_equals_the_path_independent_model_for_elastic_physics():
-    from panto_mj.history import solve_history
+    from panto_mj.solve.history import solve_history
     u = cycle(40, 5)
     spec = ModelSpec(LAT, u_max=12.0)
     rec = make_recording(LAT, u, np.zeros_like(u))

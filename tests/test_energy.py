@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from panto_mj.estimates import eq16
-from panto_mj.lattice import Lattice, paper_specimen
+from panto_mj.model.estimates import eq16
+from panto_mj.model.lattice import Lattice, paper_specimen
 from panto_mj.model import build_model
-from panto_mj.reference import solve_path
+from panto_mj.solve.reference import solve_path
 
 
 def _fd(f, x, h=1e-6):

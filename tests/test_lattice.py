@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from panto_mj.lattice import Lattice, LatticeError, paper_specimen
+from panto_mj.model.lattice import Lattice, LatticeError, paper_specimen
 
 
 def test_paper_specimen_counts_and_numbering():

@@ -5,13 +5,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from panto_mj import mjcf
-from panto_mj.calibrate import read_stiffness
+import panto_mj.twin as mjcf
+from panto_mj.twin.calibrate import read_stiffness
 from panto_mj.cli import main
-from panto_mj.lattice import Lattice, paper_specimen
-from panto_mj.laws import Polynomial
+from panto_mj.model.lattice import Lattice, paper_specimen
+from panto_mj.model.laws import Polynomial
 from panto_mj.model import build_model
-from panto_mj.terms import Angle, Axial
+from panto_mj.model.terms import Angle, Axial
 
 BEST = (6.5, 2.0, 2.2)          # N/mm, N·mm, N·mm
 EQ16 = (369.9, 23.12, 4.888)
@@ -80,7 +80,7 @@ def test_positions_and_qpos_are_inverse_and_connects_closed():
     assert np.abs(tw.positions(d) - X).max() < 1e-10
     assert np.abs(d.efc_pos).max() < 1e-10                 # every connect is satisfied
     split = {k: v for k, v in model.energy_split(q, 0.7).items()}
-    from panto_mj.quasistatic import element_energies
+    from panto_mj.twin.quasistatic import element_energies
     mj = element_energies(tw, d)
     assert mj["a"] == pytest.approx(split["a"], rel=1e-10)
     assert mj["s"] == pytest.approx(split["s"], rel=1e-10)

@@ -3,14 +3,14 @@ import mujoco
 import numpy as np
 import pytest
 
-from panto_mj import mjcf
-from panto_mj.effects import EFFECTS, LocalDefect
-from panto_mj.lattice import paper_specimen
-from panto_mj.laws import Cosine, Exponential
-from panto_mj.params import ModelSpec
-from panto_mj.quasistatic import SimOptions, simulate
-from panto_mj.reference import solve_path
-from panto_mj.terms import Axial
+import panto_mj.twin as mjcf
+from panto_mj.model.effects import EFFECTS, LocalDefect
+from panto_mj.model.lattice import paper_specimen
+from panto_mj.model.laws import Cosine, Exponential
+from panto_mj.model.params import ModelSpec
+from panto_mj.twin.quasistatic import SimOptions, simulate
+from panto_mj.solve.reference import solve_path
+from panto_mj.model.terms import Axial
 
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
 ELASTIC = {

@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from panto_mj.calibrate import read_stiffness
+from panto_mj.twin.calibrate import read_stiffness
 from panto_mj.cli import main
 
 ROOT = Path(__file__).resolve().parents[1] / "models"

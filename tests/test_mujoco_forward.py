@@ -5,15 +5,15 @@ import numpy as np
 import pytest
 
 from panto_mj.cli import main
-from panto_mj.effects import EFFECTS
+from panto_mj.model.effects import EFFECTS
 from panto_mj.errors import InputError
-from panto_mj.fit import fit
-from panto_mj.forward import Forward
-from panto_mj.lattice import paper_specimen
-from panto_mj.mujoco_forward import MujocoForward
-from panto_mj.params import ModelSpec
-from panto_mj.recording import make_recording, write_recording
-from panto_mj.synthetic import synthetic_recording
+from panto_mj.identify.fit import fit
+from panto_mj.identify.forward import Forward
+from panto_mj.model.lattice import paper_specimen
+from panto_mj.identify.mujoco_forward import MujocoForward
+from panto_mj.model.params import ModelSpec
+from panto_mj.io.recording import make_recording, write_recording
+from panto_mj.identify.synthetic import synthetic_recording
 
 TRUTH = {"a": 6.5, "b": 2.0, "s": 2.2}
 

@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 
-from panto_mj import mjcf
+import panto_mj.twin as mjcf
 from panto_mj.cli import main
-from panto_mj.lattice import Lattice, paper_specimen
+from panto_mj.model.lattice import Lattice, paper_specimen
 from panto_mj.model import build_model
-from panto_mj.quasistatic import SimOptions, SimStatus, simulate
-from panto_mj.recording import read_recording
-from panto_mj.reference import solve_path
+from panto_mj.twin.quasistatic import SimOptions, SimStatus, simulate
+from panto_mj.io.recording import read_recording
+from panto_mj.solve.reference import solve_path
 
 BEST = (6.5, 2.0, 2.2)          # N/mm, N·mm, N·mm
 EQ16 = (369.9, 23.12, 4.888)
@@ -93,8 +93,8 @@ def test_lattice_20x3_agrees_with_reference():
 
 def test_command_defaults_match_the_library():
     """The CLI modules do not import MuJoCo at load time, so they repeat the defaults: keep them equal."""
-    from panto_mj.commands import generate as G
-    from panto_mj.commands import simulate as S
+    from panto_mj.cli import generate as G
+    from panto_mj.cli import simulate as S
     assert (S.TOL_N, S.MAX_STEPS, S.TAU_S) == (SimOptions.tol_N, SimOptions.max_steps, SimOptions.tau_s)
     assert set(G.LAYOUTS) == set(mjcf.LAYOUTS)
 

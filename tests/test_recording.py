@@ -1,11 +1,11 @@
-"""Tests of panto_mj.recording: round trips, path forms, phases, every malformed case."""
+"""Tests of panto_mj.io.recording: round trips, path forms, phases, every malformed case."""
 import json
 
 import numpy as np
 import pytest
 
-from panto_mj.lattice import Lattice
-from panto_mj.recording import (FORMAT, RecordingError, make_recording, read_recording,
+from panto_mj.model.lattice import Lattice
+from panto_mj.io.recording import (FORMAT, RecordingError, make_recording, read_recording,
                                 write_recording)
 
 SPEC = {"nx": 6, "ny": 1, "pitch_mm": 13.0, "subdivisions": 4}

@@ -11,12 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import panto_mj.render as R
+import panto_mj.viz.render as R
+import panto_mj.viz.scene as S   # LatticeRenderer.open looks up _context_class here
 from panto_mj.cli import main
-from panto_mj.lattice import paper_specimen
+from panto_mj.model.lattice import paper_specimen
 from panto_mj.model import build_model
-from panto_mj.recording import read_recording
-from panto_mj.reference import solve_path
+from panto_mj.io.recording import read_recording
+from panto_mj.solve.reference import solve_path
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data"
@@ -68,7 +69,7 @@ def test_the_most_strained_link_is_drawn_in_the_top_colour(gl, path):
     lo = int(np.argmin(d[k]))
     st = R.Style(flat=True)  # unlit: the pixel is the colour-map colour
     view = (800, 300)
-    with R.LatticeRenderer(h.lattice, R._bounds(h.lattice, h.X, st), view, float(d.max()), st) as r:
+    with R.LatticeRenderer(h.lattice, S._bounds(h.lattice, h.X, st), view, float(d.max()), st) as r:
         img = r.render(h.X[k], d[k], view)
         top, low = (r.lut[255] * 255).round(), (r.lut[int(round(255 * d[k, lo] / d.max()))] * 255).round()
         for link, want in ((j, top), (lo, low)):
@@ -76,7 +77,7 @@ def test_the_most_strained_link_is_drawn_in_the_top_colour(gl, path):
             c, row = np.rint(r.to_pixel((h.X[k, a] + h.X[k, b]) / 2, view)).astype(int)
             assert np.abs(img[row, c].astype(float) - want).max() <= 3, (link, img[row, c], want)
     # and with light, the colour still reads as the top of the map: red dominates at the hottest link
-    with R.LatticeRenderer(h.lattice, R._bounds(h.lattice, h.X, R.Style()), view, float(d.max())) as r:
+    with R.LatticeRenderer(h.lattice, S._bounds(h.lattice, h.X, R.Style()), view, float(d.max())) as r:
         img = r.render(h.X[k], d[k], view)
         a, b = h.lattice.links[j]
         c, row = np.rint(r.to_pixel((h.X[k, a] + h.X[k, b]) / 2, view)).astype(int)
@@ -86,7 +87,7 @@ def test_the_most_strained_link_is_drawn_in_the_top_colour(gl, path):
 
 def test_rendering_the_same_state_twice_gives_the_same_image(gl, path):
     h = R.history_from_path(path)
-    with R.LatticeRenderer(h.lattice, R._bounds(h.lattice, h.X, R.Style()), (320, 200), float(h.density.max())) as r:
+    with R.LatticeRenderer(h.lattice, S._bounds(h.lattice, h.X, R.Style()), (320, 200), float(h.density.max())) as r:
         a = r.render(h.X[3], h.density[3])
         r.render(h.X[1], h.density[1])
         b = r.render(h.X[3], h.density[3])
@@ -139,10 +140,11 @@ def test_stiffness_of_a_recording_comes_from_its_json():
 
 def test_a_model_xml_is_simulated_then_drawn(gl, tmp_path):
     try:
-        from panto_mj.mjcf import generate, write_model
+        from panto_mj.twin.files import write_model
+        from panto_mj.twin.spec import generate
         xml = write_model(generate(paper_specimen(), *R.BEST_FIT), tmp_path / "model.xml")
     except Exception as exc:  # the twin generator is another module's job
-        pytest.skip(f"panto_mj.mjcf cannot write a twin here: {exc}")
+        pytest.skip(f"panto_mj.twin cannot write a twin here: {exc}")
     h, m = R.load_history(str(xml), frames=3, lambdas=(1.0,))
     ref = solve_path(build_model(paper_specimen(), R.BEST_FIT), lams=[0.0, 0.5, 1.0], method="newton")
     np.testing.assert_allclose(h.lam, [0, 0.5, 1])
@@ -156,7 +158,7 @@ def test_a_model_xml_is_simulated_then_drawn(gl, tmp_path):
 def test_no_backend_fails_with_a_message_naming_mujoco_gl(monkeypatch, path, tmp_path):
     def broken(name):
         raise ImportError(f"simulated: no {name} here")
-    monkeypatch.setattr(R, "_context_class", broken)
+    monkeypatch.setattr(S, "_context_class", broken)
     with pytest.raises(R.RenderError) as e:
         R.render_frames(R.history_from_path(path).take([1]), size=(320, 180))
     msg = str(e.value)
@@ -187,7 +189,7 @@ def test_the_renderer_is_closed_when_drawing_fails(gl, monkeypatch, path, tmp_pa
 
 
 def test_cli_without_backend_exits_2_without_traceback(monkeypatch, capsys, tmp_path):
-    monkeypatch.setattr(R, "_context_class", lambda name: (_ for _ in ()).throw(OSError(f"no {name}")))
+    monkeypatch.setattr(S, "_context_class", lambda name: (_ for _ in ()).throw(OSError(f"no {name}")))
     rc = main(["render", str(DATA / "paper_like.csv"), "--out", str(tmp_path), "--frames", "2",
                "--size", "320x180", "--format", "png", "--quiet"])
     err = capsys.readouterr().err
@@ -238,14 +240,15 @@ def test_egl_failing_falls_back_to_osmesa_or_says_both(tmp_path):
     """In a fresh process with MUJOCO_GL unset: a failing EGL makes the renderer try OSMesa next."""
     script = tmp_path / "fallback.py"
     script.write_text(
-        "import panto_mj.render as R\n"
-        "orig = R._context_class\n"
+        "import panto_mj.viz.render as R\n"
+        "import panto_mj.viz.scene as S\n"
+        "orig = S._context_class\n"
         "def f(name):\n"
         "    if name == 'egl':\n"
         "        raise RuntimeError('simulated EGL failure')\n"
         "    return orig(name)\n"
-        "R._context_class = f\n"
-        "from panto_mj.lattice import paper_specimen\n"
+        "S._context_class = f\n"
+        "from panto_mj.model.lattice import paper_specimen\n"
         "try:\n"
         "    with R.LatticeRenderer(paper_specimen(), (-5, 85, -16, 16), (64, 32)) as r:\n"
         "        print('BACKEND', r.backend)\n"

@@ -2,15 +2,15 @@
 import numpy as np
 import pytest
 
-from panto_mj.effects import GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity
-from panto_mj.fit import fit
-from panto_mj.forward import Forward, Prediction
-from panto_mj.sensitivity import SensitivityError
-from panto_mj.history import history_jacobian
-from panto_mj.lattice import paper_specimen
-from panto_mj.params import ModelSpec
-from panto_mj.recording import make_recording
-from panto_mj.synthetic import synthetic_recording
+from panto_mj.model.effects import GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity
+from panto_mj.identify.fit import fit
+from panto_mj.identify.forward import Forward, Prediction
+from panto_mj.solve.sensitivity import SensitivityError
+from panto_mj.solve.history import history_jacobian
+from panto_mj.model.lattice import paper_specimen
+from panto_mj.model.params import ModelSpec
+from panto_mj.io.recording import make_recording
+from panto_mj.identify.synthetic import synthetic_recording
 
 LAT = paper_specimen()
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
@@ -95,7 +95,7 @@ def test_extrapolated_warm_start_gives_the_same_solution():
 
 def test_substeps_are_replayed():
     """A solve in substeps is differentiated along the increments it took."""
-    from panto_mj.history import solve_history
+    from panto_mj.solve.history import solve_history
 
     fw = _forward([PivotPlasticity()])
     theta = {**BASE, "psi_y": 0.05}
@@ -110,7 +110,7 @@ def test_substeps_are_replayed():
 
 def test_bisected_increments_are_replayed(monkeypatch):
     """An increment whose Newton solve fails is cut in two; the sensitivities follow the cut steps."""
-    import panto_mj.history as hist
+    import panto_mj.solve.history as hist
 
     fw = _forward([PivotViscosity()])
     theta = {**BASE, "c_visc": 0.5}
@@ -140,7 +140,7 @@ def test_bisected_increments_are_replayed(monkeypatch):
 @pytest.mark.parametrize("case", ["base", "plasticity"])
 def test_sparse_family_tangents_give_the_same_sensitivities(case, monkeypatch):
     """Large models assemble the family tangents as sparse matrices; the result is the same."""
-    import panto_mj.sensitivity as sens
+    import panto_mj.solve.sensitivity as sens
 
     effects, extra = CASES[case]
     fw = _forward(effects)

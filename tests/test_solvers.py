@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from panto_mj.lattice import paper_specimen
+from panto_mj.model.lattice import paper_specimen
 from panto_mj.model import build_model
-from panto_mj.reference import SolveError, solve_path
-from panto_mj.solvers import NewtonOptions, Status, newton_path, riks_path
+from panto_mj.solve.reference import SolveError, solve_path
+from panto_mj.solve.solvers import NewtonOptions, Status, newton_path, riks_path
 
 
 class VonMisesTruss:

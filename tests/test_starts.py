@@ -2,15 +2,15 @@
 import numpy as np
 import pytest
 
-from panto_mj.effects import (GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity,
+from panto_mj.model.effects import (GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity, PivotViscosity,
                               ShearNonlinearity)
-from panto_mj.fit import fit
-from panto_mj.forward import Forward
-from panto_mj.lattice import paper_specimen
-from panto_mj.params import ModelSpec
-from panto_mj.recording import make_recording
-from panto_mj.starts import grid_starts, scalable, search
-from panto_mj.synthetic import synthetic_recording
+from panto_mj.identify.fit import fit
+from panto_mj.identify.forward import Forward
+from panto_mj.model.lattice import paper_specimen
+from panto_mj.model.params import ModelSpec
+from panto_mj.io.recording import make_recording
+from panto_mj.identify.starts import grid_starts, scalable, search
+from panto_mj.identify.synthetic import synthetic_recording
 
 LAT = paper_specimen()
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}

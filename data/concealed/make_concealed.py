@@ -3,7 +3,7 @@
     python data/concealed/make_concealed.py [OUTDIR] [--key KEYFILE]
 
 Every recording is a bias-extension test of a specimen with one effect of
-:mod:`panto_mj.effects` (or none), with realistic noise: Gaussian force
+:mod:`panto_mj.model.effects` (or none), with realistic noise: Gaussian force
 (σ 0.002 N) and position (σ 0.05 mm) noise, a few dropped camera frames
 (NaN), sometimes no positions, sometimes no σ in the JSON.  File names and
 metadata reveal nothing; the answer key is written to ``--key`` (the tests
@@ -15,7 +15,7 @@ and one implicit step per sample):
 
 * elastic cases the MuJoCo twin can express exactly (no effect, grip
   compliance, a local defect, the quartic shear law) are simulated in
-  MuJoCo (:mod:`panto_mj.mjcf` + :mod:`panto_mj.quasistatic`, settled at
+  MuJoCo (:mod:`panto_mj.twin.mjcf` + :mod:`panto_mj.twin.quasistatic`, settled at
   every sample) — another code path and another solver; it agrees with the
   reference model to ≤ 1e-5 N and 2e-4 mm, far below the noise;
 * the exponential axial law (MuJoCo holds it only to x⁴, an error of up to
@@ -36,11 +36,11 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 
-from panto_mj.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance,  # noqa: E402
+from panto_mj.model.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance,  # noqa: E402
                               PivotFriction, PivotPlasticity, PivotViscosity, ShearNonlinearity)
-from panto_mj.lattice import Lattice, paper_specimen  # noqa: E402
-from panto_mj.params import ModelSpec  # noqa: E402
-from panto_mj.recording import make_recording, write_recording  # noqa: E402
+from panto_mj.model.lattice import Lattice, paper_specimen  # noqa: E402
+from panto_mj.model.params import ModelSpec  # noqa: E402
+from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
 
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}
 
@@ -109,11 +109,11 @@ MUJOCO_TRUTH = (type(None), GripCompliance, LocalDefect, ShearNonlinearity)
 
 
 def _truth(effect, theta, lat, u, t):
-    from panto_mj.forward import Forward, Prediction
-    from panto_mj.history import solve_history
-    from panto_mj.mjcf import model_to_spec
-    from panto_mj.quasistatic import SimStatus, simulate
-    from panto_mj.reference import solve_path
+    from panto_mj.identify.forward import Forward, Prediction
+    from panto_mj.solve.history import solve_history
+    from panto_mj.twin.mjcf import model_to_spec
+    from panto_mj.twin.quasistatic import SimStatus, simulate
+    from panto_mj.solve.reference import solve_path
     spec = ModelSpec(lat, u_max=float(np.max(np.abs(u))), effects=[] if effect is None else [effect])
     model = spec.build(theta)
     probe = make_recording(lat, u, np.zeros_like(u), t_s=t)

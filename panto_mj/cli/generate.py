@@ -1,0 +1,67 @@
+"""``panto-mj generate``: write the MuJoCo twin (MJCF) of a lattice and stiffness set."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from ._common import UserError
+from ..model.lattice import Lattice
+from ._common import add_lattice_args, add_stiffness_args
+
+# panto_mj.mjcf imports MuJoCo: load it only when the command runs, so that the
+# other commands (and `panto-mj --help`) work even where MuJoCo cannot start
+LAYOUTS = ("star", "fiber", "forest")
+
+NAME = "generate"
+HELP = "write the MuJoCo model (MJCF) of a lattice: capsule links, hinge/slide springs, grips"
+ORDER = 20
+EPILOG = ("Units in the model: mm, N, s (mass in tonnes), energy N·mm, angles rad. The file holds "
+          "its own metadata (lattice, stiffness laws) so that `panto-mj check` and "
+          "`panto-mj simulate` can read it back; edit stiffness attributes by hand if you like.")
+
+
+def add_arguments(p):
+    p.epilog = EPILOG
+    add_lattice_args(p)
+    add_stiffness_args(p, required=True)
+    p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
+    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
+                   help="bending law: b(1+cos β) of Eq. 1 (default; carried to x⁴ by MuJoCo's "
+                        "polynomial stiffness) or ½bδ² (exact)")
+    p.add_argument("--layout", choices=LAYOUTS, default="star",
+                   help="kinematic trees: star (one per main node, default: fastest), fiber (one per "
+                        "fiber), forest (one per segment)")
+    p.add_argument("--beam", type=float, default=1.0, help="beam side drawn as capsule diameter, mm (default 1)")
+    p.add_argument("--layer-gap", type=float, default=2.0,
+                   help="distance between the planes of the two fiber families, mm (default 2)")
+    p.add_argument("--scene", action="store_true",
+                   help="also write scene.xml (light, camera, includes the model) next to the model")
+    p.add_argument("-o", "--out", required=True, help="MJCF file to write, e.g. model.xml")
+
+
+def run(args) -> int:
+    from ..twin.files import write_model, write_scene
+    from ..twin.options import check_size, VisualOptions
+    from ..twin.spec import generate
+    out = Path(args.out)
+    if out.suffix.lower() != ".xml":
+        raise UserError(f"-o {args.out}: the MJCF file name must end in .xml")
+    if not out.parent.exists():
+        raise UserError(f"-o {args.out}: directory {out.parent} does not exist; create it first")
+    if isinstance(args.nx, int) and isinstance(args.ny, int) and isinstance(args.subdivisions, int) \
+            and args.nx > 0 and args.ny > 0 and args.subdivisions > 0:
+        check_size(args.nx, args.ny, args.subdivisions)      # before building a huge lattice
+    lat = Lattice(args.nx, args.ny, args.pitch, args.subdivisions)
+    for k in ("a", "b", "s"):
+        v = getattr(args, k)
+        if not v > 0:
+            raise UserError(f"--{k} {v}: stiffness must be > 0 ({'N/mm' if k == 'a' else 'N·mm'})")
+    spec = generate(lat, args.a, args.b, args.s, u_max=args.u_max, bending=args.bending, layout=args.layout,
+                    visual=VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap))
+    write_model(spec, out)
+    print(f"{lat.describe()}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm "
+          f"({args.bending} bending), layout {args.layout}")
+    print(f"wrote {out}")
+    if args.scene:
+        sc = write_scene(out, out.with_name("scene.xml"), lat)
+        print(f"wrote {sc}")
+    return 0

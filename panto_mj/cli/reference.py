@@ -1,0 +1,44 @@
+"""``panto-mj reference``: the equilibrium path of the Piola–Hencky model."""
+from __future__ import annotations
+
+from ._common import UserError
+from ..model.assembly import build_model
+from ..solve.reference import solve_path
+from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
+
+NAME = "reference"
+HELP = "solve the reference Piola-Hencky model along the bias-extension path (Riks or Newton)"
+ORDER = 11
+
+
+def add_arguments(p):
+    add_stiffness_args(p)
+    add_lattice_args(p)
+    add_path_args(p)
+    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
+                   help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
+    p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm)")
+    p.add_argument("--plot", help="PNG of R-λ and the energy split")
+
+
+def run(args) -> int:
+    if args.points < 1:
+        raise UserError(f"--points {args.points}: need at least 1 increment")
+    lat = lattice_from_args(args)
+    model = build_model(lat, (args.a, args.b, args.s), u_max=args.u_max, bending=args.bending)
+    res = solve_path(model, args.points, args.method)
+    res.write_csv(args.out)
+    show = sorted(set([0, len(res.lam) - 1] + list(range(0, len(res.lam), max(1, len(res.lam) // 5)))))
+    print(f"{lat.describe()}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm, "
+          f"method {args.method}: {res.status.value}, {int(res.iterations.sum())} Newton loops")
+    print_table(["λ", "u (mm)", "R (N)", "Ea (N·mm)", "Eb (N·mm)", "Es (N·mm)"],
+                [(res.lam[i], res.u_mm[i], res.R[i], res.Ea[i], res.Eb[i], res.Es[i]) for i in show],
+                ["{:.3f}", "{:.3f}", "{:.6f}", "{:.6f}", "{:.6f}", "{:.6f}"])
+    print(f"wrote {args.out}")
+    if args.plot:
+        from ..viz.plots import reaction_and_energy, save
+        save(reaction_and_energy([(f"a={args.a:g}, b={args.b:g}, s={args.s:g}", res)], res), args.plot)
+        print(f"wrote {args.plot}")
+    if not res.ok:
+        raise UserError(f"the path stopped early: {res.message} (the CSV holds the converged points)")
+    return 0

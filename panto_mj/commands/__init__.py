@@ -1,1 +1,0 @@
-"""Subcommands of ``panto-mj``; see :mod:`panto_mj.cli`."""

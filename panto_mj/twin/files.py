@@ -1,0 +1,102 @@
+"""Writing twins to MJCF files at full precision, the scene that includes them, the improved model of a diagnosis.
+
+Write files with :func:`write_model` / :func:`to_xml`: ``MjSpec.to_xml`` alone keeps only 6 significant digits.
+"""
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..model.lattice import Lattice
+from .read import read_twin
+from .spec import model_to_spec
+
+__all__ = ['to_xml', 'write_model', 'write_scene', 'write_improved_model']
+
+
+def to_xml(spec: mujoco.MjSpec) -> str:
+    """The MJCF of ``spec`` with every number that matters at full double precision.
+
+    ``MjSpec.to_xml`` prints 6 significant digits, which would move the points
+    by ~1e-6 mm and round stiffnesses such as −b/6; the attributes of named
+    bodies, joints, sites and tendons are re-written here from the spec's own
+    values (``repr`` of each double), so a file round trip is exact.
+    """
+    spec.compile()
+    root = ET.fromstring(spec.to_xml())
+    num = lambda v: " ".join(repr(float(x)) for x in np.atleast_1d(v))
+
+    def put(el, obj, always, nonzero):
+        """Write attributes ``always``, and ``nonzero`` where any of their values is not 0."""
+        for a in always:
+            el.set(a, num(getattr(obj, a)))
+        for a in nonzero:
+            v = getattr(obj, a)
+            if np.any(np.asarray(v) != 0):
+                el.set(a, num(v))
+    bodies = {b.name: b for b in spec.bodies if b.name}
+    joints = {j.name: j for j in spec.joints if j.name}
+    sites = {x.name: x for x in spec.sites if x.name}
+    tendons = {t.name: t for t in spec.tendons if t.name}
+    for el in root.iter():
+        name = el.get("name")
+        if name is None:
+            continue
+        if el.tag == "body" and name in bodies:
+            b = bodies[name]
+            el.set("pos", num(b.pos))
+            el.set("quat", num(b.quat))
+        elif el.tag == "joint" and name in joints and el.get("joint") is None:
+            put(el, joints[name], ("pos", "axis"), ("stiffness", "springref", "armature", "damping"))
+        elif el.tag == "site" and name in sites:
+            el.set("pos", num(sites[name].pos))
+        elif el.tag == "text" and el.text and el.get("data") is None:
+            el.set("data", el.text.strip())     # CDATA does not survive ElementTree
+            el.text = None
+        elif el.tag == "fixed" and name in tendons:
+            put(el, tendons[name], ("stiffness", "springlength"), ("damping", "frictionloss"))
+    ET.indent(root, "  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def write_model(spec: mujoco.MjSpec, path) -> Path:
+    """Write the MJCF of ``spec`` to ``path`` at full precision (:func:`to_xml`); returns the path."""
+    path = Path(path)
+    path.write_text(to_xml(spec))
+    return path
+
+
+def write_scene(model_path, scene_path=None, lattice: Lattice | None = None) -> Path:
+    """A ``scene.xml`` next to the model that includes it and adds a light and a camera."""
+    model_path = Path(model_path)
+    scene_path = Path(scene_path) if scene_path else model_path.with_name("scene.xml")
+    if lattice is None:
+        lattice = read_twin(model_path).lattice
+    w, h = lattice.nx * lattice.pitch_mm, 2 * lattice.ny * lattice.pitch_mm
+    cx, dist = w / 2, 1.1 * max(w, 1.8 * h)
+    rel = os.path.relpath(model_path, scene_path.parent)
+    scene_path.write_text(f"""<mujoco model="scene">
+  <include file="{rel}"/>
+  <visual>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <global azimuth="90" elevation="-90"/>
+  </visual>
+  <worldbody>
+    <light name="top" pos="{cx:g} 0 {dist:g}" dir="0 0 -1" directional="true"/>
+    <camera name="front" pos="{cx:g} 0 {dist:g}" xyaxes="1 0 0 0 1 0" fovy="45"/>
+  </worldbody>
+</mujoco>
+""")
+    return scene_path
+
+
+
+def write_improved_model(diag, path):
+    """Write the MJCF of the diagnosis' improved model (base model when the verdict is none)."""
+    res = diag.improved or diag.base
+    model = res.spec.build(res.params)
+    return write_model(model_to_spec(model), path)

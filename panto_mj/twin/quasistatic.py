@@ -1,0 +1,361 @@
+"""Quasi-static bias-extension test run by MuJoCo on a twin from :mod:`panto_mj.twin`.
+
+The right grip's position actuator is driven through the load points
+λ_k·u_max; at each point MuJoCo steps the heavily damped model until it has
+settled, and the point is recorded.  Units as in :mod:`panto_mj.twin`: mm,
+N, s, t; energies N·mm.
+
+How it is made fast and exact (each measured on the shipped models):
+
+* ``integrator="discrete"`` (MuJoCo 4) is implicit in joint, tendon and
+  actuator stiffness (metric M + hD + h²K), so h = 1 s is stable; every dof
+  gets armature k·τ² and damping 2ζk·τ from the stiffness k it sees
+  (:func:`panto_mj.twin.options.dof_stiffness`) with τ = 3e-5 s ≪ h, so each step is
+  close to a Newton step of the constrained energy (the constraint
+  curvature is what it misses).  A point that stalls is retried with τ ten
+  times larger (heavier damping), which the specimen needs near λ = 0.8.
+* Soft ``connect`` constraints settle with a gap r = −(1 + t_c/h)²·R·f (t_c
+  the solref time constant, R the regulariser ``efc_R``, f the force
+  ``efc_force``; measured, exact to round-off) because MuJoCo caps impedance
+  at 0.9999.  After every step each connect's anchor on its second body is
+  moved by that amount, so the *physical* gap (first body's point minus the
+  second body's original anchor) goes to zero (< 1e-9 mm) while the
+  constraint force is unchanged.
+* The reaction R is read from the constraint force on the grip's slide dof
+  (``−qfrc_constraint``), not from the actuator; the servo target is
+  u + R/kp so the grip sits at u.
+* Settling criterion: the static force residual ``qfrc_spring +
+  qfrc_constraint + qfrc_actuator`` over every dof but the grip — hinge rows
+  divided by the link length so every row is a force in N — at most
+  ``SimOptions.tol_N`` (default 1e-6 N), and the grip within ``grip_tol_mm``
+  of its target.  MuJoCo computes the residual of the state a step starts
+  from, so the settled state is that one: it is restored and all of the
+  step's kinematics and forces belong to it (no extra forward pass).  Each
+  point's residual, steps and gap are logged.
+* Predictor (default): each point starts from the secant extrapolation of
+  the last two settled states (positions, anchors, R) with zero velocity;
+  the first from an affine stretch along x.  ``predictor='none'`` only moves
+  the grip and lets the damped model follow (about twice the steps).
+"""
+from __future__ import annotations
+
+import copy
+import sys
+import time
+
+import mujoco
+import numpy as np
+
+from .options import apply_dynamics, dof_stiffness, Dynamics
+from .read import qpos_from_positions, read_twin, Twin
+from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
+                      element_energies)
+
+__all__ = ["SimOptions", "SimError", "SimStatus", "PointLog", "SimResult", "simulate", "Simulator",
+           "element_energies"]
+
+
+def _step(m, d):
+    try:
+        mujoco.mj_step(m, d)
+    except Exception as exc:  # MuJoCo reports a full arena as an engine error
+        if "out of memory" in str(exc):
+            raise SimError(f"MuJoCo ran out of its arena ({m.narena / 2**20:.0f} MiB, <size memory=...>): "
+                           f"regenerate the model with `panto-mj generate`, which sizes it for the "
+                           f"lattice, or raise the memory attribute by hand") from None
+        raise
+
+
+class Simulator:
+    """A twin prepared for quasi-static stepping (dynamics retuned, anchors tracked).
+
+    Parameters
+    ----------
+    source : path, XML string, MjSpec, MjModel or :class:`~panto_mj.twin.read.Twin`
+        The twin.
+    options : SimOptions
+    """
+
+    def __init__(self, source, options: SimOptions = SimOptions()):
+        tw = source if isinstance(source, Twin) else read_twin(source)
+        self.opt = o = options
+        m = self.m = copy.deepcopy(tw.m)
+        self.tw = Twin(m, tw.meta, tw.lattice, tw.point_body, tw.point_site, tw.copies,
+                       tw.grip_dof, tw.grip_act, tw.elements, tw.connects, tw.path)
+        self._stiff = dof_stiffness(m, parts=True)
+        self.tau = None
+        self.set_tau(o.tau_s, setconst=False)
+        self.d = mujoco.MjData(m)
+        mujoco.mj_setConst(m, self.d)
+        self.u_max = float(o.u_max_mm if o.u_max_mm is not None else tw.meta["u_max_mm"])
+        self.kp = float(m.actuator_gainprm[tw.grip_act, 0])
+        C = self.C = np.asarray(tw.connects, int)
+        self.b1, self.b2 = m.eq_obj1id[C], m.eq_obj2id[C]
+        self.a0 = m.eq_data[C, 3:6].copy()
+        # residual scale: hinge rows / length of the link they turn
+        lat = tw.lattice
+        self.rscale = np.ones(m.nv)
+        hinge = m.jnt_type[m.dof_jntid] == mujoco.mjtJoint.mjJNT_HINGE
+        self.rscale[hinge] = 1.0 / lat.link_length_mm
+        self.grip_q = int(m.jnt_qposadr[m.dof_jntid[tw.grip_dof]])
+        self.R = 0.0
+
+    # ------------------------------------------------------------------ pieces
+    def gaps(self) -> np.ndarray:
+        """Physical gap of each connect, mm: first body's anchor point minus the second body's original anchor."""
+        d = self.d
+        if not len(self.C):
+            return np.zeros((0, 3))
+        R2 = d.xmat[self.b2].reshape(-1, 3, 3)
+        x1 = d.xpos[self.b1] + np.einsum("nij,nj->ni", d.xmat[self.b1].reshape(-1, 3, 3),
+                                         self.m.eq_data[self.C, 0:3])
+        return x1 - d.xpos[self.b2] - np.einsum("nij,nj->ni", R2, self.a0)
+
+    def _correct_anchors(self):
+        d, m = self.d, self.m
+        n = 3 * len(self.C)
+        if not n:
+            return
+        if d.nefc >= n and np.all(d.efc_type[:n] == mujoco.mjtConstraint.mjCNSTR_EQUALITY):
+            ids = d.efc_id[:n:3]
+            # measured: under the discrete integrator a connect settles with
+            # efc_pos = −(1 + timeconst/h)²·efc_R·efc_force
+            c = (1.0 + m.eq_solref[self.C[0], 0] / m.opt.timestep) ** 2
+            w = (c * d.efc_R[:n] * d.efc_force[:n]).reshape(-1, 3)
+            w[:, 2] = 0.0  # planar: the z row carries no force
+            shift = np.zeros((len(self.C), 3))
+            shift[np.searchsorted(self.C, ids)] = w
+            R2 = d.xmat[self.b2].reshape(-1, 3, 3)
+            m.eq_data[self.C, 3:6] = self.a0 + np.einsum("nji,nj->ni", R2, shift)
+
+    def residual(self) -> float:
+        """Static force residual of the state before the last step, N (hinge rows / link length).
+
+        Every dof but the grip slide, whose balance is the servo's error (its
+        position is checked against the target instead, see ``grip_tol_mm``).
+        """
+        d = self.d
+        r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator) * self.rscale
+        r[self.tw.grip_dof] = 0.0
+        return float(np.max(np.abs(r))) if len(r) else 0.0
+
+    def reaction(self) -> float:
+        """Reaction on the right grip along x, N (tension positive), from the constraint force."""
+        return float(-self.d.qfrc_constraint[self.tw.grip_dof])
+
+    def dynamics(self, tau_s: float) -> Dynamics:
+        o = self.opt
+        return Dynamics(timestep_s=o.timestep_s, tau_s=tau_s, zeta=o.zeta, root_armature=o.root_armature,
+                        grip_armature=o.grip_armature, constraint_timeconst_s=o.constraint_timeconst_s,
+                        solver_iterations=o.solver_iterations, solver_tolerance=o.solver_tolerance)
+
+    def set_tau(self, tau_s: float, setconst: bool = True):
+        """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
+        apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
+        self.tau = float(tau_s)
+        if setconst:
+            # mj_setConst runs kinematics at qpos0 in the data it is given: use a scratch one
+            if getattr(self, "_scratch", None) is None:
+                self._scratch = mujoco.MjData(self.m)
+            mujoco.mj_setConst(self.m, self._scratch)
+
+    def settle(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
+               stall: bool = True):
+        """Drive the grip to ``u_mm`` (mm) and step until settled.
+
+        The servo target is u + R/kp so the grip sits at u under the reaction R
+        (N; ``R_guess`` for the first step, then the latest measured).  Returns
+        (steps, residual N, outcome) with outcome 'settled', 'stalled' (no
+        progress: see ``SimOptions.stall_steps``), 'max_steps' or 'unstable'.
+        """
+        o, m, d = self.opt, self.m, self.d
+        res, ok_run, n = np.inf, 0, 0
+        hist = []
+        self.consistent = False
+        if R_guess is not None and np.isfinite(R_guess):
+            self.R = float(R_guess)
+        for n in range(1, (max_steps or o.max_steps) + 1):
+            pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
+            d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
+            _step(m, d)
+            res = self.residual()            # of the state this step started from
+            if not (np.isfinite(res) and np.isfinite(d.qpos).all()):
+                return n, np.inf, "unstable"
+            self.R = self.reaction()
+            grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
+            tol = o.tol_N + o.tol_rel * abs(self.R)
+            ok_run = ok_run + 1 if (res <= tol and grip_ok) else 0
+            if n >= o.min_steps and ok_run >= o.settle_steps and not o.keep_last:
+                # the state the step started from is settled, and everything MuJoCo
+                # computed in the step (positions, forces, tendon lengths) belongs to
+                # it: go back to it, no extra forward pass needed
+                d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
+                if len(self.C):
+                    m.eq_data[self.C, 3:6] = pre[2]
+                self.consistent = True
+                return n, res, "settled"
+            if n >= o.min_steps and ok_run >= o.settle_steps:
+                return n, res, "settled"
+            if o.anchor_correction:
+                self._correct_anchors()
+            hist.append(res)
+            if stall and n >= o.stall_steps and res > hist[-o.stall_steps] / o.stall_factor:
+                return n, res, "stalled"
+        return n, res, "max_steps"
+
+    def secant(self, hist, lam):
+        """Start from the secant extrapolation to ``lam`` of the last two settled states in ``hist``
+        ((λ, state) pairs): positions and connect anchors extrapolated, velocities zeroed.
+        Returns the extrapolated grip reaction (N), or None when the two λ coincide."""
+        (l1, s1), (l2, s2) = hist[-2], hist[-1]
+        self.restore(s2)
+        if abs(l2 - l1) <= 1e-15:
+            return None
+        w = (lam - l2) / (l2 - l1)
+        self.d.qpos[:] = s2[0] + w * (s2[0] - s1[0])
+        self.d.qvel[:] = 0.0
+        if len(self.C):
+            self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
+        return s2[3] + w * (s2[3] - s1[3])
+
+    def save(self):
+        """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
+        d, m = self.d, self.m
+        return (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), self.R, d.time)
+
+    def restore(self, st):
+        d, m = self.d, self.m
+        d.qpos[:], d.qvel[:] = st[0], st[1]
+        if len(self.C):
+            m.eq_data[self.C, 3:6] = st[2]
+        self.R, d.time = st[3], st[4]
+
+    def measure(self):
+        """Forward the current state; (R N, u mm, X points mm, split energies N·mm, gap mm, residual N)."""
+        m, d = self.m, self.d
+        if not getattr(self, "consistent", False):
+            try:
+                mujoco.mj_forward(m, d)
+            except Exception as exc:
+                raise SimError(f"MuJoCo could not evaluate the state: {exc}") from None
+            self.consistent = True
+        R = self.reaction()
+        X = self.tw.positions(d)
+        split = element_energies(self.tw, d)
+        g = self.gaps()
+        gap = float(np.max(np.hypot(g[:, 0], g[:, 1]))) if len(g) else 0.0
+        u = float(d.qpos[self.grip_q] - m.qpos0[self.grip_q])
+        return R, u, X, split, gap, self.residual()
+
+
+def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResult:
+    """Quasi-static MuJoCo run of a twin through the load points of ``options``.
+
+    Parameters
+    ----------
+    source : path, XML string, MjSpec, MjModel or Twin
+        A model written by :func:`panto_mj.twin.spec.model_to_spec` (or edited by hand).
+    options : SimOptions
+        Load grid and settling settings; keyword ``overrides`` replace fields.
+
+    Returns
+    -------
+    SimResult
+        With a per-point log; ``status`` NOT_SETTLED or UNSTABLE says which point failed.
+    """
+    if overrides:
+        import dataclasses
+        options = dataclasses.replace(options, **overrides)
+    sim = Simulator(source, options)
+    lat = sim.tw.lattice
+    lams = options.grid()
+    n = len(lams)
+    R = np.full(n, np.nan)
+    U = np.full(n, np.nan)
+    E = {k: np.full(n, np.nan) for k in "abs"}
+    X = np.full((n, lat.n_nodes, 2), np.nan)
+    G = np.full(n, np.nan)
+    log, status, message = [], SimStatus.SETTLED, f"all {n} points settled"
+    hist = [(0.0, sim.save())]      # settled states: (λ, state)
+    bar = _Progress(n) if options.progress else None
+    total = 0
+    t0 = time.perf_counter()
+    for k, lam in enumerate(lams):
+        steps_k, outcome = 0, None
+        while True:
+            R_guess = None
+            if options.predictor == "secant" and len(hist) >= 2:
+                R_guess = sim.secant(hist, lam)
+            elif options.predictor == "secant" and k == 0 and not np.any(hist[0][1][0]):
+                # first point from the reference pose: an affine stretch along x as the guess
+                sim.restore(hist[0][1])
+                sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max))
+            else:
+                sim.restore(hist[-1][1])
+            at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
+            steps, res, outcome = sim.settle(lam * sim.u_max, R_guess, max(1, options.max_steps - steps_k),
+                                             stall=not at_max)
+            steps_k += steps
+            if outcome in ("settled", "max_steps") or steps_k >= options.max_steps:
+                break
+            if at_max:   # unstable even with the heaviest damping allowed
+                break
+            sim.set_tau(sim.tau * 10)      # stalled or unstable: heavier damping, same point again
+        total += steps_k
+        tau_used = sim.tau
+        if outcome == "settled" and steps_k <= options.relax_steps and sim.tau > options.tau_s * (1 + 1e-9):
+            sim.set_tau(max(options.tau_s, sim.tau / 10))   # easy point: try lighter damping next
+        if outcome == "unstable":
+            status, message = SimStatus.UNSTABLE, (
+                f"point {k + 1} (λ = {lam:g}): the state became non-finite after {steps_k} steps "
+                f"even with tau_s = {sim.tau:g} s; use more points or a larger tau_max_s")
+            log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False))
+            break
+        settled = outcome == "settled"
+        Rk, u, Xk, split, gap, _ = sim.measure()
+        R[k], U[k], X[k], G[k] = Rk, u, Xk, gap
+        for c in "abs":
+            E[c][k] = split.get(c, 0.0)
+        log.append(PointLog(float(lam), u, steps_k, float(res), gap, settled, tau_used))
+        if not settled and status is SimStatus.SETTLED:
+            status = SimStatus.NOT_SETTLED
+            message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
+                       f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
+        hist.append((float(lam), sim.save()))
+        if bar:
+            bar.update(k + 1, f"lambda={lam:.3f} R={Rk:.5g} N steps={steps_k}")
+    wall = time.perf_counter() - t0
+    if bar:
+        bar.close()
+    return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
+                     sim.tw, options)
+
+
+def _affine_guess(lat, u_mm):
+    """Points moved along x in proportion to their distance from the left grip (grips exact), mm."""
+    X = lat.X0.copy()
+    x0, x1 = X[lat.left_grip, 0].max(), X[lat.right_grip, 0].min()
+    f = np.clip((lat.X0[:, 0] - x0) / (x1 - x0), 0.0, 1.0)
+    f[lat.right_grip] = 1.0
+    f[lat.left_grip] = 0.0
+    X[:, 0] += u_mm * f
+    return X
+
+
+class _Progress:
+    """A one-line text progress bar on stderr."""
+
+    def __init__(self, n, width=30):
+        self.n, self.width, self.t0 = n, width, time.perf_counter()
+
+    def update(self, k, note=""):
+        f = k / self.n
+        bar = "#" * int(round(f * self.width))
+        el = time.perf_counter() - self.t0
+        eta = el / f - el if f > 0 else 0.0
+        sys.stderr.write(f"\r[{bar:<{self.width}}] {k}/{self.n} {note}  {el:.1f}s (eta {eta:.0f}s)   ")
+        sys.stderr.flush()
+
+    def close(self):
+        sys.stderr.write("\n")
+        sys.stderr.flush()

@@ -1,0 +1,278 @@
+"""Reading a twin back: the compiled model, its mapping to points and elements, configurations.
+
+Mapping.  Every spring carrier (joint or tendon) is named after its element,
+``<kind><family>_<element>`` (``a0_12`` axial element 12 of family 0,
+``b1_7``, ``s2_20``; a trailing ``r`` marks a joint entered with coefficient
+−1, which carries (k₁, −k₂, k₃)); bodies are ``N<k>`` for main node k
+(shared numbering) and ``P<i>`` for model point i, with ``_c<n>`` for extra
+copies; a ``<custom><text name="panto_mj">`` element holds JSON metadata
+(lattice, grip travel, families and laws).  :func:`read_twin` reads it all
+back from any MJCF of this form; :mod:`panto_mj.calibrate` turns it back
+into stiffnesses.  Write files with :func:`write_model` / :func:`to_xml`:
+``MjSpec.to_xml`` alone keeps only 6 significant digits.
+"""
+from __future__ import annotations
+
+import json
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..model.assembly import Model
+from ..model.lattice import Lattice, LatticeError
+from .options import _ang, _wrap, FORMAT, TEXT_NAME, _NAME, _HINGE, _SLIDE, MjcfError
+
+__all__ = ['Twin', 'read_twin', 'qpos_from_positions', 'energy_check']
+
+
+# --------------------------------------------------------------------------- reading back
+@dataclass
+class Twin:
+    """A compiled twin and its mapping to the model's points and elements.
+
+    Attributes
+    ----------
+    m : mujoco.MjModel
+    meta : dict
+        The JSON metadata written by :func:`model_to_spec`.
+    lattice : Lattice
+    point_body : (n_points,) int
+        Body id holding each model point (−1 where it is a site on a grip).
+    point_site : (n_points,) int
+        Site id of each grip point (−1 elsewhere).
+    copies : list of (point, body id)
+        Every extra body copy of a shared point.
+    grip_dof : int
+        Dof address of the right grip's x-slide.
+    grip_act : int
+        Actuator id of the grip drive.
+    elements : dict
+        (family, element) → ('joint' | 'tendon', id).
+    connects : (n_eq,) int
+        Equality ids of the connects.
+    """
+
+    m: mujoco.MjModel
+    meta: dict
+    lattice: Lattice
+    point_body: np.ndarray
+    point_site: np.ndarray
+    copies: list
+    grip_dof: int
+    grip_act: int
+    elements: dict
+    connects: np.ndarray
+    path: Path | None = None
+
+    def positions(self, d: mujoco.MjData) -> np.ndarray:
+        """All model points (n_points, 2), mm; a shared point is the mean of its copies."""
+        X = np.empty((len(self.point_body), 2))
+        b = self.point_body >= 0
+        X[b] = d.xpos[self.point_body[b], :2]
+        X[~b] = d.site_xpos[self.point_site[~b], :2]
+        if self.copies:
+            cp = np.array([c[0] for c in self.copies])
+            cb = np.array([c[1] for c in self.copies])
+            acc = np.zeros_like(X)
+            np.add.at(acc, cp, d.xpos[cb, :2])
+            cnt = np.bincount(cp, minlength=len(X))[:, None]
+            grip = ~b
+            X = np.where((cnt > 0) & ~grip[:, None], (X + acc) / (1 + cnt), X)
+        return X
+
+    def element_stiffness(self, family: int) -> np.ndarray:
+        """(n, 3) stiffness polynomial (k1, k2, k3) of every element of a family."""
+        n = self.meta["families"][family]["n"]
+        out = np.empty((n, 3))
+        for e in range(n):
+            kind, i = self.elements[(family, e)]
+            if kind == "joint":
+                out[e] = [self.m.jnt_stiffness[i], *self.m.jnt_stiffnesspoly[i]]
+            else:
+                out[e] = [self.m.tendon_stiffness[i], *self.m.tendon_stiffnesspoly[i]]
+        return out
+
+
+def read_twin(source) -> Twin:
+    """Compile an MJCF file (path), an XML string, an MjSpec or MjModel of this form, and map it.
+
+    Raises :class:`MjcfError` naming what is missing when the model is not a panto_mj twin.
+    """
+    path = None
+    try:
+        if isinstance(source, mujoco.MjModel):
+            m = source
+        elif isinstance(source, mujoco.MjSpec):
+            m = source.compile()
+        else:
+            s = str(source)
+            if s.lstrip().startswith("<"):
+                m = mujoco.MjModel.from_xml_string(s)
+            else:
+                path = Path(s)
+                if not path.is_file():
+                    raise MjcfError(f"{path}: no such file; give the path of an MJCF written by panto-mj generate")
+                m = mujoco.MjModel.from_xml_path(str(path))
+    except ValueError as exc:
+        if isinstance(exc, MjcfError):
+            raise
+        raise MjcfError(f"{path or 'model'}: MuJoCo cannot load it: {exc}") from None
+    where = str(path) if path else "model"
+    tid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXT, TEXT_NAME)
+    if tid < 0:
+        raise MjcfError(f"{where}: not a panto_mj twin (no <custom><text name=\"{TEXT_NAME}\"> metadata); "
+                        f"write one with `panto-mj generate`")
+    adr, size = m.text_adr[tid], m.text_size[tid]
+    raw = bytes(m.text_data[adr:adr + size]).split(b"\0")[0].decode()
+    try:
+        meta = json.loads(raw)
+    except json.JSONDecodeError as exc:
+        raise MjcfError(f"{where}: the panto_mj metadata text is not JSON ({exc}); regenerate the model") from None
+    if meta.get("format") != FORMAT:
+        raise MjcfError(f"{where}: metadata format {meta.get('format')!r}, expected {FORMAT!r}")
+    try:
+        lat = Lattice(**{k: meta["specimen"][k] for k in ("nx", "ny", "pitch_mm", "subdivisions")})
+    except (KeyError, TypeError, LatticeError) as exc:
+        raise MjcfError(f"{where}: metadata 'specimen' is not a lattice ({exc})") from None
+
+    def bid(name, what):
+        i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
+        if i < 0:
+            raise MjcfError(f"{where}: body {name!r} ({what}) is missing")
+        return i
+
+    def pname(p):
+        return f"N{p + 1}" if p < lat.n_main else f"P{p}"
+
+    grip_pts = set(lat.prescribed.tolist())
+    point_body = -np.ones(lat.n_nodes, int)
+    point_site = -np.ones(lat.n_nodes, int)
+    for p in range(lat.n_nodes):
+        if p in grip_pts:
+            sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"site_{pname(p)}")
+            if sid < 0:
+                raise MjcfError(f"{where}: grip site 'site_{pname(p)}' is missing")
+            point_site[p] = sid
+        else:
+            point_body[p] = bid(pname(p), f"point {p}")
+    copies = []
+    name_re = re.compile(r"^(N(\d+)|P(\d+))_c(\d+)$")
+    for b in range(m.nbody):
+        nm = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or ""
+        mt = name_re.match(nm)
+        if mt:
+            p = int(mt.group(2)) - 1 if mt.group(2) else int(mt.group(3))
+            copies.append((p, b))
+    jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "grip_x")
+    if jid < 0 or m.jnt_type[jid] != _SLIDE:
+        raise MjcfError(f"{where}: slide joint 'grip_x' of the right grip is missing")
+    aid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, "grip_drive")
+    if aid < 0:
+        raise MjcfError(f"{where}: actuator 'grip_drive' on the right grip is missing")
+    elements = {}
+    for objtype, kind, count in ((mujoco.mjtObj.mjOBJ_JOINT, "joint", m.njnt),
+                                 (mujoco.mjtObj.mjOBJ_TENDON, "tendon", m.ntendon)):
+        for i in range(count):
+            nm = mujoco.mj_id2name(m, objtype, i) or ""
+            mt = _NAME.match(nm)
+            if mt:
+                key = (int(mt.group(2)), int(mt.group(3)))
+                if key in elements:
+                    raise MjcfError(f"{where}: two springs are named {nm!r}")
+                elements[key] = (kind, i)
+    for f in meta["families"]:
+        for e in range(f["n"]):
+            if (f["index"], e) not in elements:
+                raise MjcfError(f"{where}: element {e} of family {f['index']} (kind '{f['kind']}') has no "
+                                f"joint or tendon named '{f['kind']}{f['index']}_{e}'")
+    conn = np.flatnonzero(m.eq_type == mujoco.mjtEq.mjEQ_CONNECT)
+    return Twin(m, meta, lat, point_body, point_site, copies, int(m.jnt_dofadr[jid]), aid, elements,
+                conn, path)
+
+
+# --------------------------------------------------------------------------- configurations
+def _body_points(tw: Twin) -> dict:
+    """body id -> model point at its origin (every body but the grips)."""
+    bp = {int(b): p for p, b in enumerate(tw.point_body) if b >= 0}
+    bp.update({int(b): p for p, b in tw.copies})
+    return bp
+
+
+def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
+    """The qpos that puts every body of the twin on the model points ``X`` (n_points, 2), mm.
+
+    Hinges get the link turning angles, slides the link stretches, free roots
+    their link's position and direction, the grip its x-displacement; all
+    connects are then satisfied exactly (the inverse of :meth:`Twin.positions`).
+    """
+    m, lat = tw.m, tw.lattice
+    X = np.asarray(X, float)
+    X0 = lat.X0
+    q = np.zeros(m.nq)
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)  # reference pose: qpos0 = 0
+    ang0 = 2 * np.arctan2(d.xquat[:, 3], d.xquat[:, 0])
+    bp = _body_points(tw)
+    at = {(round(float(x), 6), round(float(y), 6)): p for p, (x, y) in enumerate(X0)}
+    stretch_child = {}
+    for b in range(1, m.nbody):
+        if m.body_jntnum[b] == 1 and m.jnt_type[m.body_jntadr[b]] == _SLIDE and b in bp:
+            stretch_child[int(m.body_parentid[b])] = b
+    ang = np.zeros(m.nbody)
+    gx = X[lat.right_grip[0], 0] - X0[lat.right_grip[0], 0]
+    for b in range(1, m.nbody):
+        par = int(m.body_parentid[b])
+        jn = list(range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b]))
+        types = [int(m.jnt_type[j]) for j in jn]
+        adr = [int(m.jnt_qposadr[j]) for j in jn]
+        p = bp.get(b)
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
+        if p is None:  # a grip body
+            if types == [_SLIDE]:
+                tie = tw.meta.get("grip_tie")
+                if tie and name == "grip_machine":     # the machine's point (grip compliance)
+                    mp = tie["machine_point"]
+                    q[adr[0]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
+                elif tie and name == "grip_right":     # the grip on its tie slide, relative to the machine
+                    pj = m.body_jntadr[par]
+                    q[adr[0]] = gx - q[m.jnt_qposadr[pj]]
+                else:
+                    q[adr[0]] = gx
+            ang[b] = ang0[b]
+        elif types == [_SLIDE, _SLIDE, _HINGE]:  # free root, oriented along its slide-only child's link
+            o = bp[stretch_child[b]]
+            sgn = 1.0 if abs(_wrap(_ang(X0[p] - X0[o]) - ang0[b])) < 1e-6 else -1.0
+            dp = X[p] - X0[p]
+            c, s = math.cos(ang0[b]), math.sin(ang0[b])
+            q[adr[0]], q[adr[1]] = c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1]
+            ang[b] = _ang(sgn * (X[p] - X[o]))
+            q[adr[2]] = _wrap(ang[b] - ang0[b])
+        elif types == [_SLIDE]:  # near end of a free root link: slides back along it
+            pp = bp[par]
+            q[adr[0]] = np.hypot(*(X[pp] - X[p])) - np.hypot(*(X0[pp] - X0[p]))
+            ang[b] = ang[par]
+        elif types == [_HINGE, _SLIDE]:  # link body: hinge at the near end, then stretch
+            xa = d.xanchor[jn[0], :2]
+            near = at.get((round(float(xa[0]), 6), round(float(xa[1]), 6)))
+            if near is None:
+                raise MjcfError(f"body {name!r}: its hinge is not at a model point")
+            ang[b] = _ang(X[p] - X[near])
+            q[adr[0]] = _wrap(ang[b] - ang[par] - (ang0[b] - ang0[par]))
+            q[adr[1]] = np.hypot(*(X[p] - X[near])) - np.hypot(*(X0[p] - X0[near]))
+        else:
+            raise MjcfError(f"body {name!r}: joints of types {types} are not of a panto_mj twin")
+    return q
+
+
+def energy_check(tw: Twin, model: Model, q: np.ndarray, lam: float) -> tuple[float, float]:
+    """(E_mujoco, E_model) at the model state (q, λ): ``mj_energyPos`` vs :meth:`Model.evaluate`, N·mm."""
+    X = model.positions(q, lam)
+    d = mujoco.MjData(tw.m)
+    d.qpos[:] = qpos_from_positions(tw, X)
+    mujoco.mj_fwdPosition(tw.m, d)
+    mujoco.mj_energyPos(tw.m, d)
+    return float(d.energy[0]), float(model.evaluate(q, lam, hessian=False).E)

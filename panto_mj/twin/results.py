@@ -1,0 +1,242 @@
+"""Results of a quasi-static MuJoCo run: status, options, per-point log, the path, energies per channel."""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from ..io.recording import make_recording
+from .read import Twin
+
+__all__ = ["SimOptions", "SimError", "SimStatus", "PointLog", "SimResult", "element_energies"]
+
+
+class SimError(ValueError):
+    """Impossible simulation settings; the message says which and what is allowed."""
+
+
+class SimStatus(enum.Enum):
+    """How a quasi-static run ended."""
+
+    SETTLED = "settled"            # every point met the settling criterion
+    NOT_SETTLED = "not_settled"    # some point hit max_steps before settling (kept, flagged)
+    UNSTABLE = "unstable"          # NaN/inf or runaway motion; the run stopped there
+
+
+@dataclass(frozen=True)
+class SimOptions:
+    """Settings of a quasi-static run.
+
+    Parameters
+    ----------
+    points : int
+        Number of load increments; output at λ = k·lam_end/points, k = 1…points.
+    lams : sequence of float, optional
+        Explicit load factors instead of ``points`` (any order: cycles allowed).
+    u_max_mm : float, optional
+        Grip travel at λ = 1, mm (default: the twin's metadata, 12 mm for the paper).
+    lam_end : float
+        Last load factor with ``points``.
+    timestep_s : float
+        Time step, s.
+    tau_s : float
+        Per-dof time scale τ, s: armature k·τ², damping 2ζk·τ.
+    zeta : float
+        Damping ratio of every dof.
+    tol_N, tol_rel : float
+        Settled when max |static residual| ≤ tol_N + tol_rel·|R| (N; hinge rows
+        divided by the link length; R the grip reaction).
+    settle_steps : int
+        Consecutive steps below tolerance required.
+    min_steps, max_steps : int
+        Steps per point (retries with heavier damping included): at least / at most.
+    anchor_correction : bool
+        Move the connect anchors by (1 + t_c/h)²·R·f after every step (removes
+        the soft-constraint gap; see the module docstring).
+    predictor : {'secant', 'none'}
+        Start each point from the secant extrapolation of the last two settled
+        states (positions, anchors, R; velocities zeroed), or from the last
+        settled state with only the grip target moved.
+    constraint_timeconst_s : float
+        ``solref`` time constant t_c of the connects, s.
+    grip_tol_mm : float
+        Settled also needs the grip within grip_tol_mm (mm) of its target.
+    tau_max_s : float
+        Fallback: a point that stalls (its residual not shrinking
+        ``stall_factor``× over ``stall_steps`` steps) or blows up is retried
+        from the last settled state with τ ten times larger, up to tau_max_s
+        (stiff, tension-dominated lattices need τ ~ h: the steps then lack the
+        geometric stiffness of the tensed links); the larger τ is kept, and
+        divided by ten again after a point that settles in ≤ relax_steps steps.
+    stall_steps, stall_factor, relax_steps :
+        See ``tau_max_s``.
+    root_armature : float
+        Extra armature root_armature·h²·k on dofs whose stiffness k is all in
+        tendons (free-root rotations): helps MuJoCo's iterative solve of the
+        effective metric, slows the global modes.
+    grip_armature : float
+        Extra armature grip_armature·h²·kp on the grip slide (kp: servo gain).
+    solver_tolerance, solver_iterations :
+        MuJoCo's ``opt.tolerance`` (also ends the iterative solve of the
+        effective metric M + hD + h²K) and ``opt.iterations``.
+    keep_last : bool
+        Keep the state after the last step instead of the settled state it
+        started from (then one extra forward pass measures it).
+    progress : bool
+        Print a progress bar on stderr.
+    """
+
+    points: int = 20
+    lams: tuple | None = None
+    u_max_mm: float | None = None
+    lam_end: float = 1.0
+    timestep_s: float = 1.0
+    tau_s: float = 3e-5
+    zeta: float = 1.0
+    tol_N: float = 1e-6
+    tol_rel: float = 1e-7
+    settle_steps: int = 1
+    min_steps: int = 1
+    max_steps: int = 500
+    anchor_correction: bool = True
+    predictor: str = "secant"
+    constraint_timeconst_s: float = 1e-6
+    solver_tolerance: float = 1e-10
+    solver_iterations: int = 200
+    tau_max_s: float = 10.0
+    relax_steps: int = 6
+    stall_steps: int = 25
+    stall_factor: float = 10.0
+    root_armature: float = 0.1
+    grip_armature: float = 0.0
+    grip_tol_mm: float = 1e-6
+    keep_last: bool = False
+    progress: bool = False
+
+    def __post_init__(self):
+        if self.predictor not in ("secant", "none"):
+            raise SimError(f"predictor = {self.predictor!r}: use 'secant' or 'none'")
+        for k in ("timestep_s", "tau_s", "tol_N", "tau_max_s", "grip_tol_mm"):
+            v = getattr(self, k)
+            if not (np.isfinite(v) and v > 0):
+                raise SimError(f"{k} = {v!r}: must be a finite number > 0")
+        if self.lams is None and not (isinstance(self.points, (int, np.integer)) and self.points >= 1):
+            raise SimError(f"points = {self.points!r}: need an integer ≥ 1")
+        if self.lams is not None and (len(self.lams) == 0 or not np.all(np.isfinite(self.lams))):
+            raise SimError("lams: need at least one finite load factor")
+        if self.max_steps < max(1, self.min_steps):
+            raise SimError(f"max_steps = {self.max_steps} must be ≥ min_steps = {self.min_steps} ≥ 1")
+        if self.u_max_mm is not None and not (np.isfinite(self.u_max_mm) and self.u_max_mm != 0):
+            raise SimError(f"u_max_mm = {self.u_max_mm!r}: the grip travel must be finite and non-zero (mm)")
+
+    def grid(self) -> np.ndarray:
+        """The load factors of the output points."""
+        if self.lams is not None:
+            return np.asarray(self.lams, float)
+        return np.linspace(0.0, self.lam_end, self.points + 1)[1:]
+
+
+@dataclass
+class PointLog:
+    """One output point.
+
+    Attributes: ``lam`` load factor; ``u_mm`` measured grip travel, mm;
+    ``steps`` MuJoCo steps spent (retries included); ``residual_N`` the
+    settling criterion at the end (max static force residual, N); ``gap_mm``
+    largest distance between copies of a shared point, mm; ``settled``;
+    ``tau_s`` the per-dof time scale used, s.
+    """
+
+    lam: float
+    u_mm: float
+    steps: int
+    residual_N: float
+    gap_mm: float
+    settled: bool
+    tau_s: float = float("nan")
+
+
+@dataclass
+class SimResult:
+    """A quasi-static MuJoCo run, one entry per output point.
+
+    Attributes
+    ----------
+    lam : (n,) load factors.
+    u_mm : (n,) measured grip travel, mm.
+    R : (n,) reaction on the right grip along x, N (positive in tension).
+    Ea, Eb, Es : (n,) axial, bending and shear energy, N·mm.
+    X : (n, n_points, 2) positions of every model point, mm (main nodes first).
+    gap_mm : (n,) largest distance between copies of a shared point, mm.
+    log : list of :class:`PointLog`.
+    status : :class:`SimStatus`; ``message`` says why.
+    steps : total MuJoCo steps; ``wall_s`` wall time of the stepping, s.
+    """
+
+    lam: np.ndarray
+    u_mm: np.ndarray
+    R: np.ndarray
+    Ea: np.ndarray
+    Eb: np.ndarray
+    Es: np.ndarray
+    X: np.ndarray
+    gap_mm: np.ndarray
+    log: list
+    status: SimStatus
+    message: str
+    steps: int
+    wall_s: float
+    twin: Twin = field(repr=False, default=None)
+    options: SimOptions = field(repr=False, default=None)
+
+    @property
+    def ok(self) -> bool:
+        return self.status is SimStatus.SETTLED
+
+    @property
+    def main_xy(self) -> np.ndarray:
+        """(n, n_main, 2) main-node positions, mm, in the shared numbering."""
+        return self.X[:, : self.twin.lattice.n_main]
+
+    def to_recording(self, description: str = ""):
+        """A :class:`panto_mj.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
+        return make_recording(self.twin.lattice, self.u_mm, self.R, xy=self.main_xy,
+                              description=description or "MuJoCo quasi-static simulation (panto_mj)",
+                              extra_columns={"Ea_Nmm": self.Ea, "Eb_Nmm": self.Eb, "Es_Nmm": self.Es})
+
+
+def element_energies(tw: Twin, d: mujoco.MjData) -> dict:
+    """Energy per channel ('a', 'b', 's', …) from the twin's springs at the state in ``d``, N·mm.
+
+    Needs ``d`` after position stages (``mj_fwdPosition``) so tendon lengths are current.
+    """
+    m = tw.m
+    out = {}
+    for kind, (jid, tid) in _spring_index(tw).items():
+        e = 0.0
+        if len(jid):
+            x = d.qpos[m.jnt_qposadr[jid]] - m.qpos_spring[m.jnt_qposadr[jid]]
+            k1, k2, k3 = m.jnt_stiffness[jid], m.jnt_stiffnesspoly[jid, 0], m.jnt_stiffnesspoly[jid, 1]
+            e += float(np.sum(x * x * (k1 / 2 + x * (k2 / 3 + x * k3 / 4))))
+        if len(tid):
+            x = d.ten_length[tid] - m.tendon_lengthspring[tid, 0]
+            k1, k2, k3 = m.tendon_stiffness[tid], m.tendon_stiffnesspoly[tid, 0], m.tendon_stiffnesspoly[tid, 1]
+            e += float(np.sum(x * x * (k1 / 2 + x * (k2 / 3 + x * k3 / 4))))
+        out[kind] = e
+    return out
+
+
+def _spring_index(tw: Twin) -> dict:
+    if getattr(tw, "_springs", None) is None:
+        kinds = {}
+        for f in tw.meta["families"]:
+            j, t = kinds.setdefault(f["kind"], ([], []))
+            for e in range(f["n"]):
+                typ, i = tw.elements[(f["index"], e)]
+                (j if typ == "joint" else t).append(i)
+        tw._springs = {k: (np.array(j, int), np.array(t, int)) for k, (j, t) in kinds.items()}
+    return tw._springs
+
+
