@@ -23,6 +23,7 @@ import scipy.sparse as sp
 
 from ..errors import InputError
 from .lattice import Lattice
+from .loading import BIAS, LoadCase
 from .laws import Cosine, Quadratic
 from .terms import Angle, Axial
 
@@ -64,7 +65,9 @@ class Evaluation:
 
     Attributes: ``E`` total energy (N·mm), ``split`` dict kind → energy
     (N·mm), ``s`` residual ∂E/∂q (N or N·mm), ``K`` tangent (sparse), ``dsdl``
-    ∂s/∂λ, ``R`` grip reaction along x (N, positive in tension).
+    ∂s/∂λ, ``R`` machine reaction along the test's direction (N; bias
+    extension: along x, positive in tension), ``dRdl`` its partial ∂R/∂λ at
+    fixed q (N, for load control).
     """
 
     E: float
@@ -73,6 +76,7 @@ class Evaluation:
     R: float
     K: sp.csr_matrix | None = None
     dsdl: np.ndarray | None = None
+    dRdl: float | None = None
 
 
 @dataclass(eq=False)
@@ -160,9 +164,11 @@ class Model:
         r, c = np.divmod(ukey, self.n)
         indptr = np.searchsorted(r, np.arange(self.n + 1))
         coup = np.flatnonzero((gr >= 0) & (self.ubar[cols] != 0))
+        pp = np.flatnonzero((self.ubar[rows] != 0) & (self.ubar[cols] != 0))
         return dict(qq=qq, inv=inv, nnz=len(ukey), indices=c.astype(np.int32),
                     indptr=indptr.astype(np.int32), coup=coup,
-                    coup_row=gr[coup], coup_w=self.ubar[cols[coup]] * self.u_max)
+                    coup_row=gr[coup], coup_w=self.ubar[cols[coup]] * self.u_max,
+                    pp=pp, pp_w=self.ubar[rows[pp]] * self.ubar[cols[pp]] * self.u_max)
 
     @cached_property
     def _gcoords(self):
@@ -192,6 +198,7 @@ class Model:
             data = np.bincount(P["inv"], hv[P["qq"]], minlength=P["nnz"])
             ev.K = sp.csr_matrix((data, P["indices"], P["indptr"]), shape=(self.n, self.n))
             ev.dsdl = np.bincount(P["coup_row"], hv[P["coup"]] * P["coup_w"], minlength=self.n)
+            ev.dRdl = float(hv[P["pp"]] @ P["pp_w"])
         return ev
 
     def energy_split(self, q, lam) -> dict:
@@ -228,27 +235,31 @@ class Model:
 
 
 def build_model(lattice: Lattice, stiffness: Stiffness | tuple = Stiffness(), *,
-                u_max: float = 12.0, bending: str = "cosine") -> Model:
-    """The paper's model of a lattice under bias extension.
+                u_max: float = 12.0, bending: str = "cosine", test: LoadCase = BIAS) -> Model:
+    """The paper's model of a lattice under one test (bias extension by default).
 
     Parameters
     ----------
     lattice : Lattice
-        Sheet geometry.
+        Sheet geometry (its grips are set to the test's: see :mod:`panto_mj.model.loading`).
     stiffness : Stiffness or (a, b, s)
         a in N/mm, b and s in N·mm.
     u_max : float
         Right-grip travel at λ = 1, mm (12 mm in the paper).
     bending : {'cosine', 'quadratic'}
         'cosine' is b(1 + cos β) of Eq. 1; 'quadratic' is ½bδ², its small-angle form.
+    test : LoadCase
+        Which points the machine holds and how they move per mm of travel.
     """
+    if not isinstance(test, LoadCase):
+        raise InputError(f"test = {test!r}: expected a panto_mj.model.loading.LoadCase")
     if not isinstance(stiffness, Stiffness):
         stiffness = Stiffness(*stiffness)
     if bending not in ("cosine", "quadratic"):
         raise InputError(f"bending = {bending!r}: use 'cosine' (Eq. 1) or 'quadratic'")
     if not (np.isfinite(u_max) and u_max != 0):
         raise InputError(f"u_max = {u_max!r} mm must be finite and non-zero")
-    lat = lattice
+    lat = test.lattice(lattice)
     X0 = lat.X0
     L = lat.links
     axial = Axial(L, np.full(len(L), lat.link_length_mm), np.full(len(L), stiffness.a),
@@ -258,14 +269,15 @@ def build_model(lattice: Lattice, stiffness: Stiffness | tuple = Stiffness(), *,
                  np.full(len(B), stiffness.b), Cosine() if bending == "cosine" else Quadratic(),
                  kind="b", owners=lat.bend_links)                                 # Eq. 1
     Q = lat.pivot_quads
-    shear = Angle(np.stack([Q[:, 0], Q[:, 1], Q[:, 0], Q[:, 2]], 1), np.full(len(Q), np.pi / 2),
-                  np.full(len(Q), stiffness.s), Quadratic(), kind="s", owners=lat.quad_links)  # Eq. 3
+    shear = Angle(np.stack([Q[:, 0], Q[:, 1], Q[:, 0], Q[:, 2]], 1), lat.quad_rest,
+                  np.full(len(Q), stiffness.s), Quadratic(), kind="s", owners=lat.quad_links)  # Eq. 3, rest α or π − α
     npts = len(X0)
+    held, ubar = test.boundary(lat)
+    mask = np.ones(npts, bool)
+    mask[held] = False
+    free = np.flatnonzero(mask)
     dof = -np.ones(2 * npts, dtype=np.int64)
-    free = lat.free
     dof[np.stack([2 * free, 2 * free + 1], 1).ravel()] = np.arange(2 * len(free))
-    ubar = np.zeros(2 * npts)
-    ubar[2 * lat.right_grip] = 1.0
     return Model(lat, X0.copy(), [axial, bend, shear], dof, ubar, float(u_max),
                  meta={"a_N_per_mm": stiffness.a, "b_Nmm": stiffness.b, "s_Nmm": stiffness.s,
-                       "bending": bending, "effects": []})
+                       "bending": bending, "effects": [], "test": test})

@@ -5,6 +5,13 @@
 with A, I the area and second moment of the (square) beam section, ℓ the
 link length, L the fiber-segment length, I_p = π d⁴/32 the polar moment of
 the pivot and ℓ_p its height.
+
+Non-orthogonal fibers (angle α between the families, :mod:`panto_mj.model.lattice`):
+Eq. 16 keeps its form; only the link length changes, ℓ = p / (cos(α/2)·n)
+with n links per segment, so a and b scale as cos(α/2)/cos 45° against the
+90° lattice of the same pitch p (1 − ℓ/L = 1 − 1/n does not change), and s,
+a property of the pivot, does not change.  What α changes in the energy is
+the rest angle of each quadrant in Eq. 3 (α or 180° − α instead of 90°).
 """
 from __future__ import annotations
 
@@ -29,7 +36,7 @@ def eq16(young_MPa: float, poisson: float, lattice: Lattice, *, section_mm: floa
     poisson : float
         Poisson's ratio ν (−1 < ν < 0.5).
     lattice : Lattice
-        Gives the link length ℓ and segment length L, mm.
+        Gives the link length ℓ and segment length L, mm (both ∝ 1/cos(α/2)).
     section_mm : float
         Side of the square beam section, mm (1 mm in the paper).
     pivot_diameter_mm, pivot_height_mm : float

@@ -1,9 +1,20 @@
-"""The bias-extension lattice of ``shared/recording-format.md``.
+"""The pantographic lattice of ``docs/recording-format.md`` (any fiber angle α).
 
-Main nodes sit at (i·p, j·p) for 0 ≤ i ≤ nx, −ny ≤ j ≤ ny, i + j − ny even.
-Fibers run along i − j = const (+45°) and i + j = const (−45°).  Each fiber
-segment between neighbouring main nodes is cut into ``subdivisions`` equal
-rigid-but-extensible links (the paper's h-refinement, seed paper §2.1).
+Main nodes sit at (i·p, j·p·tan(α/2)) for 0 ≤ i ≤ nx, −ny ≤ j ≤ ny,
+i + j − ny even; α = ``fiber_angle_deg`` is the angle between the two fiber
+families (90° by default: the ±45° bias specimen of
+``shared/recording-format.md``, main nodes at (i·p, j·p)).  Fibers run along
+i − j = const (at +α/2 to x) and i + j = const (at −α/2); a segment is
+p/cos(α/2) long.  Each pivot quadrant has the rest angle it has in the
+reference configuration: α for the quadrants that contain the ±x directions,
+180° − α for those that contain ±y (seed paper Eq. 3 measured from its own
+rest angle).  Each fiber segment between neighbouring main nodes is cut into
+``subdivisions`` equal rigid-but-extensible links (the paper's
+h-refinement, seed paper §2.1).
+
+``grips`` says which sides are clamped: ``"both"`` (bias extension, shear,
+compression) or ``"left"`` (point load): then the i = nx nodes are ordinary
+edge nodes — a pivot where two fibers meet, a free fiber end where one ends.
 
 Node arrays hold *every* point of the discrete model, in this order:
 
@@ -41,12 +52,18 @@ class Lattice:
         Pitch p between main-node rows and columns, mm (> 0).
     subdivisions : int
         Links per fiber segment (≥ 1); ``subdivisions − 1`` intermediate joints.
+    fiber_angle_deg : float
+        Angle α between the two fiber families, degrees (0 < α < 180; 90 = ±45° fibers).
+    grips : {'both', 'left'}
+        Sides held by a grip (``'left'``: no right grip, as in the point-load test).
     """
 
     nx: int = 6
     ny: int = 1
     pitch_mm: float = 13.0
     subdivisions: int = 4
+    fiber_angle_deg: float = 90.0
+    grips: str = "both"
     # derived, filled in __post_init__
     X0: np.ndarray = field(init=False, repr=False)
     main_ij: np.ndarray = field(init=False, repr=False)
@@ -60,12 +77,13 @@ class Lattice:
     pivot_quads: np.ndarray = field(init=False, repr=False)
     quad_pivot: np.ndarray = field(init=False, repr=False)
     quad_links: np.ndarray = field(init=False, repr=False)
+    quad_rest: np.ndarray = field(init=False, repr=False)
     pivots: np.ndarray = field(init=False, repr=False)
     left_grip: np.ndarray = field(init=False, repr=False)
     right_grip: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        _validate(self.nx, self.ny, self.pitch_mm, self.subdivisions)
+        _validate(self.nx, self.ny, self.pitch_mm, self.subdivisions, self.fiber_angle_deg, self.grips)
         _build(self)
 
     # ------------------------------------------------------------------ sizes
@@ -80,14 +98,24 @@ class Lattice:
         return len(self.X0)
 
     @property
+    def alpha_rad(self) -> float:
+        """Angle α between the fiber families, rad."""
+        return float(np.deg2rad(self.fiber_angle_deg))
+
+    @property
+    def row_spacing_mm(self) -> float:
+        """y spacing of main-node rows, p·tan(α/2), mm (exactly p at α = 90°)."""
+        return float(self.pitch_mm * _tan_half(self.fiber_angle_deg))
+
+    @property
     def link_length_mm(self) -> float:
-        """Reference link length ℓ = p·√2 / subdivisions, mm."""
-        return self.pitch_mm * np.sqrt(2.0) / self.subdivisions
+        """Reference link length ℓ = p / (cos(α/2) · subdivisions), mm (p·√2/subdivisions at 90°)."""
+        return self.segment_length_mm / self.subdivisions
 
     @property
     def segment_length_mm(self) -> float:
-        """Reference length L of one fiber segment between main nodes, mm."""
-        return self.pitch_mm * np.sqrt(2.0)
+        """Reference length L = p / cos(α/2) of one fiber segment between main nodes, mm."""
+        return float(self.pitch_mm * np.sqrt(1.0 + _tan_half(self.fiber_angle_deg) ** 2))
 
     @property
     def prescribed(self) -> np.ndarray:
@@ -103,16 +131,26 @@ class Lattice:
 
     def describe(self) -> str:
         """One line: counts of nodes, pivots, fibers, segments, links."""
-        return (f"{self.nx}x{self.ny} lattice, p = {self.pitch_mm:g} mm, "
+        ang = "" if self.fiber_angle_deg == 90 else f"α = {self.fiber_angle_deg:g}°, "
+        return (f"{self.nx}x{self.ny} lattice, p = {self.pitch_mm:g} mm, {ang}"
                 f"{self.subdivisions} links/segment: {self.n_main} main nodes, "
                 f"{len(self.pivots)} pivots, {len(self.fibers)} fibers, "
                 f"{len(self.segments)} segments, {len(self.links)} links, "
                 f"{2 * len(self.free)} free dofs")
 
     def spec(self) -> dict:
-        """The ``specimen`` dict of the recording format."""
-        return {"nx": self.nx, "ny": self.ny, "pitch_mm": float(self.pitch_mm),
-                "subdivisions": self.subdivisions}
+        """The ``specimen`` dict of the recording format (``fiber_angle_deg`` only when ≠ 90)."""
+        out = {"nx": self.nx, "ny": self.ny, "pitch_mm": float(self.pitch_mm),
+               "subdivisions": self.subdivisions}
+        if self.fiber_angle_deg != 90:
+            out["fiber_angle_deg"] = float(self.fiber_angle_deg)
+        return out
+
+    def with_grips(self, grips: str) -> "Lattice":
+        """The same specimen held on the sides ``grips`` ('both' or 'left')."""
+        if grips == self.grips:
+            return self
+        return Lattice(self.nx, self.ny, self.pitch_mm, self.subdivisions, self.fiber_angle_deg, grips)
 
 
 def paper_specimen() -> Lattice:
@@ -120,7 +158,15 @@ def paper_specimen() -> Lattice:
     return Lattice(6, 1, 13.0, 4)
 
 
-def _validate(nx, ny, pitch_mm, subdivisions):
+GRIPS = ("both", "left")
+
+
+def _tan_half(alpha_deg) -> float:
+    """tan(α/2), exactly 1 for α = 90° (so the default lattice is the ±45° one to the last bit)."""
+    return 1.0 if alpha_deg == 90 else float(np.tan(np.deg2rad(alpha_deg) / 2.0))
+
+
+def _validate(nx, ny, pitch_mm, subdivisions, fiber_angle_deg=90.0, grips="both"):
     problems = []
     if not (isinstance(nx, (int, np.integer)) and nx >= 2 and nx % 2 == 0):
         problems.append(f"nx = {nx!r}: must be an even integer ≥ 2 (the grips sit at i = 0 and i = nx)")
@@ -130,6 +176,12 @@ def _validate(nx, ny, pitch_mm, subdivisions):
         problems.append(f"pitch_mm = {pitch_mm!r}: must be a finite length > 0 mm")
     if not (isinstance(subdivisions, (int, np.integer)) and subdivisions >= 1):
         problems.append(f"subdivisions = {subdivisions!r}: must be an integer ≥ 1 (links per fiber segment)")
+    if not (np.isscalar(fiber_angle_deg) and not isinstance(fiber_angle_deg, (bool, str))
+            and np.isfinite(fiber_angle_deg) and 0 < fiber_angle_deg < 180):
+        problems.append(f"fiber_angle_deg = {fiber_angle_deg!r}: must be an angle strictly between 0 and "
+                        f"180 degrees (90 = fibers at ±45°)")
+    if grips not in GRIPS:
+        problems.append(f"grips = {grips!r}: use 'both' (grips at i = 0 and i = nx) or 'left' (point load)")
     if problems:
         raise LatticeError("impossible lattice: " + "; ".join(problems))
 
@@ -140,11 +192,12 @@ def _angle(v):
 
 def _build(lat: Lattice):
     nx, ny, p, nsub = lat.nx, lat.ny, float(lat.pitch_mm), lat.subdivisions
+    h = p * _tan_half(lat.fiber_angle_deg)     # row spacing p·tan(α/2)
     ij = [(i, j) for i in range(nx + 1) for j in range(-ny, ny + 1) if (i + j - ny) % 2 == 0]
     ij.sort(key=lambda t: (t[0], -t[1]))  # by x, ties by decreasing y
     main_ij = np.array(ij, dtype=int)
     index = {t: k for k, t in enumerate(ij)}
-    pts = [tuple(p * np.array(t, float)) for t in ij]
+    pts = [(p * float(t[0]), h * float(t[1])) for t in ij]
 
     # fibers: chains of main nodes along the two diagonal families
     chains, families = [], []
@@ -178,7 +231,9 @@ def _build(lat: Lattice):
     link_of.update({(b, a): k for (a, b), k in list(link_of.items())})
 
     # bending triples along fibers (Eq. 1); clamp points at grip ends
-    left, right = [k for k, t in enumerate(ij) if t[0] == 0], [k for k, t in enumerate(ij) if t[0] == nx]
+    right_held = lat.grips == "both"
+    left = [k for k, t in enumerate(ij) if t[0] == 0]
+    right = [k for k, t in enumerate(ij) if t[0] == nx] if right_held else []
     clamp_left, clamp_right = [], []
     for nodes in fibers:
         for m in range(1, len(nodes) - 1):
@@ -186,7 +241,8 @@ def _build(lat: Lattice):
             bend_links.append((link_of[(int(nodes[m - 1]), int(nodes[m]))],
                                link_of[(int(nodes[m]), int(nodes[m + 1]))]))
         for end, nxt in ((nodes[0], nodes[1]), (nodes[-1], nodes[-2])):
-            side = clamp_left if ij[end][0] == 0 else clamp_right if ij[end][0] == nx else None
+            side = (clamp_left if ij[end][0] == 0 else
+                    clamp_right if ij[end][0] == nx and right_held else None)
             if side is None:
                 continue
             xe, xn = np.array(pts[end]), np.array(pts[nxt])
@@ -197,7 +253,8 @@ def _build(lat: Lattice):
             bend_links.append((lk, lk))
     X0 = np.array(pts, float)
 
-    # pivots: every non-grip main node; quadrant angles between cyclic rays (Eq. 3)
+    # pivots: every non-grip main node where two fibers meet (a free fiber end, one ray, is
+    # no pivot); quadrant angles between cyclic rays, rest angle as in the reference (Eq. 3)
     nbrs = {k: [] for k in range(len(ij))}
     for nodes in fibers:
         for m, n in enumerate(nodes):
@@ -206,8 +263,10 @@ def _build(lat: Lattice):
                     nbrs[int(n)].append(int(nodes[m - 1]))
                 if m < len(nodes) - 1:
                     nbrs[int(n)].append(int(nodes[m + 1]))
-    pivots = np.array([k for k, t in enumerate(ij) if 0 < t[0] < nx], dtype=int)
-    quads, quad_piv, quad_links = [], [], []
+    gripped = set(left) | set(right)
+    pivots = np.array([k for k, t in enumerate(ij) if k not in gripped and len(nbrs[k]) >= 2], dtype=int)
+    alpha = lat.alpha_rad
+    quads, quad_piv, quad_links, quad_rest = [], [], [], []
     for c in pivots:
         ray = sorted(nbrs[c], key=lambda n: _angle(X0[n] - X0[c]) % (2 * np.pi))
         if len(ray) not in (2, 4):  # pragma: no cover - impossible by construction
@@ -217,7 +276,10 @@ def _build(lat: Lattice):
             turn = (_angle(X0[r2] - X0[c]) - _angle(X0[r1] - X0[c])) % (2 * np.pi)
             if len(ray) == 2 and turn > np.pi:
                 r1, r2 = r2, r1
+                turn = 2 * np.pi - turn
             quads.append((c, r1, r2))
+            # rest angle α (quadrant holding ±x) or 180° − α (holding ±y); π/2 exactly at 90°
+            quad_rest.append(alpha if abs(turn - alpha) <= abs(turn - (np.pi - alpha)) else np.pi - alpha)
             quad_piv.append(c)
             quad_links.append((link_of[(int(c), r1)], link_of[(int(c), r2)]))
 
@@ -226,13 +288,14 @@ def _build(lat: Lattice):
     object.__setattr__(lat, "fibers", tuple(fibers))
     object.__setattr__(lat, "links", links)
     object.__setattr__(lat, "link_segment", np.array(link_seg, dtype=int))
-    object.__setattr__(lat, "link_family", np.array(link_fam, dtype=int))  # 0: +45°, 1: −45°
+    object.__setattr__(lat, "link_family", np.array(link_fam, dtype=int))  # 0: +α/2, 1: −α/2
     object.__setattr__(lat, "segments", np.array(segments, dtype=int))
     object.__setattr__(lat, "bends", np.array(bends, dtype=int))
     object.__setattr__(lat, "bend_links", np.array(bend_links, dtype=int))
     object.__setattr__(lat, "pivot_quads", np.array(quads, dtype=int))
     object.__setattr__(lat, "quad_pivot", np.array(quad_piv, dtype=int))
     object.__setattr__(lat, "quad_links", np.array(quad_links, dtype=int))
+    object.__setattr__(lat, "quad_rest", np.array(quad_rest, float))
     object.__setattr__(lat, "pivots", pivots)
     object.__setattr__(lat, "left_grip", np.array(left + clamp_left, dtype=int))
     object.__setattr__(lat, "right_grip", np.array(right + clamp_right, dtype=int))

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..errors import InputError
 from .lattice import Lattice
+from .loading import BIAS, LoadCase
 from .assembly import Model, Stiffness, build_model
 
 __all__ = ["ParamSpec", "ModelSpec", "BASE_PARAMS"]
@@ -80,6 +81,8 @@ class ModelSpec:
         Base bending law, 'cosine' (Eq. 1) or 'quadratic'.
     fixed : dict
         Parameters held at given values (not fitted).
+    test : LoadCase
+        The test the specimen is put through (bias extension by default).
     """
 
     lattice: Lattice
@@ -87,6 +90,7 @@ class ModelSpec:
     effects: list = field(default_factory=list)
     bending: str = "cosine"
     fixed: dict = field(default_factory=dict)
+    test: LoadCase = BIAS
 
     @property
     def params(self) -> tuple:
@@ -115,7 +119,7 @@ class ModelSpec:
         if missing:
             raise InputError(f"parameter values missing: {missing}")
         model = build_model(self.lattice, Stiffness(th["a"], th["b"], th["s"]), u_max=self.u_max,
-                            bending=self.bending)
+                            bending=self.bending, test=self.test)
         for e in self.effects:
             model = e.apply(model, th)
             model.meta["effects"] = model.meta.get("effects", []) + [e.name]
