@@ -5,6 +5,7 @@ import json
 import sys
 
 from ..model.lattice import Lattice
+from ..model.loading import KINDS, LoadCase
 
 
 class UserError(Exception):
@@ -17,10 +18,29 @@ def add_lattice_args(p):
     g.add_argument("--ny", type=int, default=1, help="half-height in pitches, ≥ 1 (default 1)")
     g.add_argument("--pitch", type=float, default=13.0, help="pitch p, mm (default 13)")
     g.add_argument("--subdivisions", type=int, default=4, help="links per fiber segment (default 4)")
+    g.add_argument("--fiber-angle", type=float, default=90.0,
+                   help="angle α between the fiber families, degrees (default 90: fibers at ±45°)")
 
 
 def lattice_from_args(args) -> Lattice:
-    return Lattice(args.nx, args.ny, args.pitch, args.subdivisions)
+    return Lattice(args.nx, args.ny, args.pitch, args.subdivisions, getattr(args, "fiber_angle", 90.0))
+
+
+def add_test_args(p):
+    """--test and its options (panto_mj.model.loading)."""
+    g = p.add_argument_group("test (boundary conditions)")
+    g.add_argument("--test", choices=KINDS, default="bias_extension",
+                   help="bias_extension (default), shear (right grip along +y), point_load (a pinned "
+                        "node moved along --direction, no right grip), compression (bias, u < 0)")
+    g.add_argument("--node", type=int, help="point_load: 1-based main node (default: right edge, smallest |y|)")
+    g.add_argument("--direction", type=float, help="point_load: travel direction, degrees from +x (default 90)")
+    g.add_argument("--misalignment", type=float,
+                   help="compression: angle of the grip travel to x, degrees (default 0; an imperfection "
+                        "that turns the buckling bifurcation into a limit point)")
+
+
+def test_from_args(args) -> LoadCase:
+    return LoadCase(args.test, args.node, args.direction, args.misalignment)
 
 
 def add_stiffness_args(p, required=False):

@@ -4,10 +4,11 @@ from __future__ import annotations
 from ._common import UserError
 from ..model.assembly import build_model
 from ..solve.reference import solve_path
-from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
+from ._common import (add_lattice_args, add_path_args, add_stiffness_args, add_test_args, lattice_from_args,
+                      print_table, test_from_args)
 
 NAME = "reference"
-HELP = "solve the reference Piola-Hencky model along the bias-extension path (Riks or Newton)"
+HELP = "solve the reference Piola-Hencky model along a test's path (Riks or Newton)"
 ORDER = 11
 
 
@@ -15,6 +16,7 @@ def add_arguments(p):
     add_stiffness_args(p)
     add_lattice_args(p)
     add_path_args(p)
+    add_test_args(p)
     p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
                    help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
     p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm)")
@@ -25,11 +27,14 @@ def run(args) -> int:
     if args.points < 1:
         raise UserError(f"--points {args.points}: need at least 1 increment")
     lat = lattice_from_args(args)
-    model = build_model(lat, (args.a, args.b, args.s), u_max=args.u_max, bending=args.bending)
+    test = test_from_args(args)
+    u_max = test.travel_sign * abs(args.u_max) if test.kind == "compression" else args.u_max
+    model = build_model(lat, (args.a, args.b, args.s), u_max=u_max, bending=args.bending, test=test)
     res = solve_path(model, args.points, args.method)
     res.write_csv(args.out)
     show = sorted(set([0, len(res.lam) - 1] + list(range(0, len(res.lam), max(1, len(res.lam) // 5)))))
-    print(f"{lat.describe()}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm, "
+    head = model.lattice.describe() + ("" if test.kind == "bias_extension" else f"; test {test.label()}")
+    print(f"{head}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm, "
           f"method {args.method}: {res.status.value}, {int(res.iterations.sum())} Newton loops")
     print_table(["λ", "u (mm)", "R (N)", "Ea (N·mm)", "Eb (N·mm)", "Es (N·mm)"],
                 [(res.lam[i], res.u_mm[i], res.R[i], res.Ea[i], res.Eb[i], res.Es[i]) for i in show],

@@ -35,7 +35,8 @@ class PathResult:
     ----------
     lam : (n,) load factor λ (–).
     u_mm : (n,) grip travel λ·u_max, mm.
-    R : (n,) reaction on the right grip along x, N (positive in tension).
+    R : (n,) machine reaction along the test's direction, N (bias extension: right grip along x, positive in tension).
+    u_mm is the machine travel along that direction (compression: u < 0).
     Ea, Eb, Es : (n,) axial, bending and shear energy, N·mm (Eqs. 2, 1, 3).
     X : (n, points, 2) positions of every model point, mm (main nodes first).
     q : (n, dofs) free displacements, mm.
