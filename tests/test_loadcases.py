@@ -175,3 +175,71 @@ def test_a_point_load_on_a_gripped_or_missing_node_is_refused():
         build_model(lat, test=LoadCase("point_load", node=12))
     with pytest.raises(ValueError, match="LoadCase"):
         build_model(lat, test="shear")
+
+
+# ------------------------------------------------------------------ recording format: test, fiber angle
+import json  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from panto_mj.io.recording import RecordingError, make_recording, read_recording, write_recording  # noqa: E402
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def _write(tmp_path, meta, csv="u_mm,R_N\n0,0\n1,0.1\n"):
+    (tmp_path / "r.json").write_text(json.dumps(meta))
+    (tmp_path / "r.csv").write_text(csv)
+    return tmp_path / "r"
+
+
+def test_old_recordings_keep_their_meaning_and_bytes(tmp_path):
+    rec = read_recording(DATA / "paper_like")
+    assert rec.test == LoadCase() and rec.lattice.fiber_angle_deg == 90 and rec.lattice.grips == "both"
+    write_recording(rec, tmp_path / "p")
+    assert (tmp_path / "p.json").read_text() == (DATA / "paper_like.json").read_text()
+    assert "test" not in json.loads((tmp_path / "p.json").read_text())
+
+
+@pytest.mark.parametrize("test", [LoadCase("shear"), LoadCase("point_load", node=17, direction_deg=45.0),
+                                  LoadCase("compression", misalignment_deg=0.5)], ids=["shear", "point", "comp"])
+def test_a_test_and_a_fiber_angle_round_trip(tmp_path, test):
+    lat = Lattice(6, 2, 13.0, 4, fiber_angle_deg=60.0)
+    u = -np.linspace(0, 3, 4) if test.kind == "compression" else np.linspace(0, 3, 4)
+    rec = make_recording(lat, u, 0.01 * u, test=test)
+    write_recording(rec, tmp_path / "t")
+    meta = json.loads((tmp_path / "t.json").read_text())
+    assert meta["specimen"]["fiber_angle_deg"] == 60.0 and meta["test"]["kind"] == test.kind
+    back = read_recording(tmp_path / "t")
+    assert back.test == test and back.lattice.fiber_angle_deg == 60.0
+    np.testing.assert_array_equal(back.u_mm, u)
+
+
+@pytest.mark.parametrize("test,word", [
+    ({"kind": "shear", "speed": 1}, "unknown key.*'speed'.*allowed keys are kind"),
+    ({"kind": "torsion"}, "unknown; use one of bias_extension, shear, point_load, compression"),
+    ({"node": 3}, "lacks 'kind'"), ("shear", "expected an object"),
+    ({"kind": "point_load", "node": 40}, "main nodes 1..11"),
+    ({"kind": "point_load", "node": 2}, "left grip"),
+    ({"kind": "shear", "direction_deg": 90}, "no option direction_deg")])
+def test_bad_test_objects_are_clear_errors(tmp_path, test, word):
+    path = _write(tmp_path, {"format": "panto-recording/1", "test": test,
+                             "specimen": {"nx": 6, "ny": 1, "pitch_mm": 13.0, "subdivisions": 4}})
+    with pytest.raises(RecordingError, match=f"r.json: key 'test': .*{word}"):
+        read_recording(path)
+
+
+def test_bad_specimen_keys_stay_clear_errors(tmp_path):
+    spec = {"nx": 6, "ny": 1, "pitch_mm": 13.0, "subdivisions": 4, "fiber_angle": 60}
+    with pytest.raises(RecordingError, match="unknown key.*'fiber_angle'.*fiber_angle_deg"):
+        read_recording(_write(tmp_path, {"format": "panto-recording/1", "specimen": spec}))
+    spec = {"nx": 6, "ny": 1, "pitch_mm": 13.0, "subdivisions": 4, "fiber_angle_deg": 190}
+    with pytest.raises(RecordingError, match="fiber_angle_deg = 190"):
+        read_recording(_write(tmp_path, {"format": "panto-recording/1", "specimen": spec}))
+
+
+def test_a_compression_recording_that_goes_into_tension_is_refused(tmp_path):
+    path = _write(tmp_path, {"format": "panto-recording/1", "test": {"kind": "compression"},
+                             "specimen": {"nx": 6, "ny": 1, "pitch_mm": 13.0, "subdivisions": 4}},
+                  csv="u_mm,R_N\n0,0\n-1,-0.1\n0.5,0.02\n")
+    with pytest.raises(RecordingError, match=r"r.csv: line 4: u_mm = 0.5 mm > 0.*compression"):
+        read_recording(path)

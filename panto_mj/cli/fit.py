@@ -3,13 +3,16 @@ from __future__ import annotations
 
 import sys
 
+import numpy as np
+
 from ._common import UserError
 from ..identify.fit import CHANNELS, fit
 from ..io.recording import read_recording
 from ._common import dump_json, print_table
 
 NAME = "fit"
-HELP = "identify a, b, s from one or more recordings of one specimen, with standard errors"
+HELP = ("identify a, b, s from one or more recordings of one material (any tests and specimens of one "
+        "link length), with standard errors")
 ORDER = 31
 
 
@@ -44,6 +47,8 @@ def run(args) -> int:
     print_table(["param", "value", "std. error", "unit"], rows, ["{}", "{:.5g}", "{:.2g}", "{}"])
     print("residual RMS: " + ", ".join(f"{k} {v:.4g}" for k, v in res.rms.items())
           + (f"; chi2/dof {res.chi2_dof:.3f}" if res.chi2_dof is not None else "; sigma estimated from the fit"))
+    if len(recs) > 1:
+        _report_joint(res, recs)
     print(f"wrote {args.out}")
     if args.plot:
         from ..viz.plots import fit_figure, save
@@ -52,3 +57,29 @@ def run(args) -> int:
     if res.status.value != "converged":
         raise UserError(f"the fit did not converge: {res.message}")
     return 0
+
+
+def _report_joint(res, recs):
+    """Per recording: its test and residuals; SE and largest |correlation| alone vs joint."""
+    from pathlib import Path
+    names = [Path(str(r.path)).name if r.path is not None else f"rec{i + 1}" for i, r in enumerate(recs)]
+    rows = []
+    for nm, row in zip(names, res.per_recording()):
+        sp = row["specimen"]
+        rms = ", ".join(f"{k} {v:.3g}" for k, v in row["rms"].items())
+        rows.append((nm, row["test"], f"{sp['nx']}x{sp['ny']}", rms))
+    print("per recording (joint parameters):")
+    print_table(["recording", "test", "lattice", "residual RMS"], rows)
+    head = ["param"] + [f"SE alone: {n}" for n in names] + ["SE joint"]
+    table = []
+    for k in res.names:
+        table.append([k] + [("-" if sg is None else f"{sg['stderr'][k]:.2g}") for sg in res.single]
+                     + [f"{res.stderr[k]:.2g}"])
+
+    def maxcorr(c):
+        iu = np.triu_indices(len(c), 1)
+        return "-" if len(iu[0]) == 0 or not np.all(np.isfinite(c)) else f"{np.max(np.abs(c[iu])):.4f}"
+    table.append(["max|corr|"] + [("-" if sg is None else maxcorr(sg["corr"])) for sg in res.single]
+                 + [maxcorr(res.corr)])
+    print("standard errors, each recording alone (linearised at the joint fit) vs joint:")
+    print_table(head, table)

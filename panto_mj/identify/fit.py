@@ -107,6 +107,21 @@ class FitResult:
     spec: ModelSpec = field(default=None, repr=False)
     residuals: np.ndarray = field(default=None, repr=False)
     n_sensitivities: int = 0
+    specs: list = field(default_factory=list, repr=False)   # one ModelSpec per recording
+    single: list = field(default_factory=list, repr=False)  # per recording: its own SE and correlations
+
+    def per_recording(self) -> list:
+        """Per recording: test label, residual RMS per channel (N, mm) and number of samples used."""
+        out = []
+        for i, sp in enumerate(self.specs):
+            row = {"test": sp.test.label(), "specimen": sp.lattice.spec(), "rms": {}, "n": {}}
+            for c in self.channels:
+                if c.rec == i:
+                    r = _pred_values(c, self.predictions[i]) - c.data
+                    row["rms"][c.name] = float(np.sqrt(np.mean(r * r)))
+                    row["n"][c.name] = int(len(c.data))
+            out.append(row)
+        return out
 
     def to_json(self) -> dict:
         return {
@@ -122,6 +137,10 @@ class FitResult:
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
             "iterations": self.log,
+            "per_recording": [
+                {**row, **({} if sg is None else {"stderr_alone": sg["stderr"],
+                                                   "correlation_alone": np.round(sg["corr"], 6).tolist()})}
+                for row, sg in zip(self.per_recording(), self.single or [None] * len(self.specs))],
         }
 
 
@@ -190,21 +209,15 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     if not recs:
         raise InputError("no recording to fit")
     lat = recs[0].lattice
-    for r in recs[1:]:
-        if r.lattice.spec() != lat.spec():
-            raise InputError(f"recordings of different specimens: {lat.spec()} and {r.lattice.spec()}")
     bad = set(channels) - set(CHANNELS)
     if bad:
         raise InputError(f"unknown channel(s) {sorted(bad)}: use {', '.join(CHANNELS)}")
-    umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
-    spec = spec or ModelSpec(lat, u_max=umax)
-    if spec.u_max != umax:
-        spec.u_max = umax
+    spec, specs = recording_specs(recs, spec)
     chans = _channels(recs, set(channels))
     if not chans:
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
-    fwds = [forward(r, spec) for r in recs]
+    fwds = [forward(r, sp) for r, sp in zip(recs, specs)]
     use_sens = all(getattr(f, "analytic_jacobian", False) for f in fwds)
     counter = {"solves": 0, "sensitivities": 0}
     stages = {}
@@ -338,6 +351,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     corr = cov / np.outer(sd, sd) if np.all(sd > 0) else np.full_like(cov, np.nan)
     th = th_of(x)
     stderr = {q.name: (th[q.name] * s if q.log else s) for q, s in zip(free, sd)}
+    single = _single_precision(J, r, chans, len(recs), free, th, estimated)
     rms = {}
     for name in ("R_N", "xy_mm"):
         res_c = [(_pred_values(c, preds[c.rec]) - c.data) for c in chans if c.name == name]
@@ -353,7 +367,69 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         chi2_dof=None if estimated else chi2 / dof, sigma=sigma_used, sigma_estimated=estimated,
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
         stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
-        n_sensitivities=counter["sensitivities"])
+        n_sensitivities=counter["sensitivities"], specs=specs, single=single)
+
+
+def _single_precision(J, r, chans, n_recs, free, th, estimated):
+    """Standard errors and correlations each recording alone gives at the fitted parameters.
+
+    The joint information matrix JᵀJ is the sum of the recordings' own
+    (rows of their channels); each alone, inverted, is the linearised
+    precision of a single-test fit at the same parameters (σ as in the joint
+    fit; when σ was estimated, scaled by that recording's χ²/dof).
+    """
+    out, row, off = [], {}, 0
+    for c in chans:
+        row.setdefault(c.rec, []).extend(range(off, off + len(c.data)))
+        off += len(c.data)
+    for i in range(n_recs):
+        idx = np.array(row.get(i, []), int)
+        if len(idx) == 0:
+            out.append(None)
+            continue
+        Ji = J[idx]
+        cov = np.linalg.pinv(Ji.T @ Ji)
+        if estimated:
+            cov *= float(r[idx] @ r[idx]) / max(len(idx) - len(free), 1)
+        sd = np.sqrt(np.clip(np.diag(cov), 0, None))
+        corr = cov / np.outer(sd, sd) if np.all(sd > 0) else np.full_like(cov, np.nan)
+        out.append({"stderr": {q.name: (th[q.name] * v if q.log else v) for q, v in zip(free, sd)},
+                    "corr": corr})
+    return out
+
+
+def recording_specs(recs, spec: ModelSpec | None = None):
+    """(template spec, one ModelSpec per recording) for a fit of one material.
+
+    Recordings of one specimen and one test share one spec, its u_max the
+    largest |u| (as before).  Recordings of different tests or specimens each
+    get their own lattice, test and u_max, sharing the template's effects,
+    bending law and fixed values: one set of parameters for the material.
+    """
+    lat = recs[0].lattice
+    same = all(r.lattice.spec() == lat.spec() and r.test == recs[0].test for r in recs)
+    if same:
+        umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
+        spec = spec or ModelSpec(lat, u_max=umax, test=recs[0].test)
+        if spec.lattice.spec() != lat.spec():
+            raise InputError(f"recordings of specimen {lat.spec()}; the model is {spec.lattice.spec()}")
+        if spec.u_max != umax:
+            spec.u_max = umax
+        return spec, [spec] * len(recs)
+    tmpl = spec or ModelSpec(lat)
+    ell = {round(r.lattice.link_length_mm, 9) for r in recs}
+    if len(ell) > 1:
+        raise InputError(f"recordings with link lengths {sorted(ell)} mm: a and b are per link (Eq. 16: "
+                         f"a ∝ 1/ℓ, b ∝ 1/ℓ), so one a, b, s fits only specimens of one pitch, fiber angle "
+                         f"and number of links per segment")
+    specs = []
+    for r in recs:
+        umax = float(np.max(np.abs(r.u_mm)))
+        if not umax > 0:
+            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: u_mm never leaves 0; nothing to fit")
+        specs.append(ModelSpec(r.lattice, u_max=umax, effects=list(tmpl.effects), bending=tmpl.bending,
+                               fixed=dict(tmpl.fixed), test=r.test))
+    return tmpl, specs
 
 
 def _default(p):

@@ -28,6 +28,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from ..errors import InputError
+from ..model.loading import BIAS
 from ..model.params import ModelSpec
 from ..solve.history import history_jacobian, solve_history
 from ..solve.prediction import Prediction
@@ -63,10 +64,14 @@ class Forward:
         umax = float(np.max(np.abs(u))) if len(u) else 0.0
         if not umax > 0:
             raise InputError(f"{_name(recording)}: u_mm never leaves 0; nothing to fit")
-        self.spec = spec or ModelSpec(recording.lattice, u_max=umax)
+        test = getattr(recording, "test", BIAS)
+        self.spec = spec or ModelSpec(recording.lattice, u_max=umax, test=test)
         if self.spec.lattice.spec() != recording.lattice.spec():
             raise InputError(f"{_name(recording)}: specimen {recording.lattice.spec()} differs from the "
                              f"model's {self.spec.lattice.spec()}")
+        if self.spec.test != test:
+            raise InputError(f"{_name(recording)}: test {test.label()} differs from the "
+                             f"model's {self.spec.test.label()}")
         self.lam = u / self.spec.u_max
         self.max_points = max_points
         self._last_tangent = None       # the last prediction jacobian() was computed on (warm starts)

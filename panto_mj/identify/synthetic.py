@@ -34,7 +34,7 @@ def synthetic_recording(spec: ModelSpec, theta: dict, u_mm, *, t_s=None, sigma_R
     lat = spec.lattice
     u_mm = np.asarray(u_mm, float)
     spec.u_max = float(np.max(np.abs(u_mm)))
-    probe = make_recording(lat, u_mm, np.zeros_like(u_mm), t_s=t_s)
+    probe = make_recording(lat, u_mm, np.zeros_like(u_mm), t_s=t_s, test=spec.test)
     fw = Forward(probe, spec, **({} if max_points is None else {"max_points": max_points}))
     pred = fw.predict(theta)
     rng = np.random.default_rng(seed)
@@ -47,4 +47,4 @@ def synthetic_recording(spec: ModelSpec, theta: dict, u_mm, *, t_s=None, sigma_R
     sigma = {"R_N": sigma_R} if sigma_R > 0 else {}
     if xy is not None and sigma_xy > 0:
         sigma["xy_mm"] = sigma_xy
-    return make_recording(lat, u_mm, R, xy=xy, t_s=t_s, sigma=sigma, description=description)
+    return make_recording(lat, u_mm, R, xy=xy, t_s=t_s, sigma=sigma, description=description, test=spec.test)

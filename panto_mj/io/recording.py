@@ -1,4 +1,9 @@
-"""Recordings in the ``panto-recording/1`` format (``shared/recording-format.md``).
+"""Recordings in the ``panto-recording/1`` format (``docs/recording-format.md``).
+
+The project's extension of ``shared/recording-format.md`` (every file valid
+there stays valid and means the same): ``specimen.fiber_angle_deg`` (default
+90) and a top-level ``test`` object (absent: bias extension) saying what
+``u_mm``/``R_N`` are the travel and reaction of.
 
 ``NAME.json`` holds the metadata, ``NAME.csv`` the samples (``u_mm``, ``R_N``,
 optional ``t_s``, ``x<k>_mm``/``y<k>_mm``; other columns kept unused).  Every
@@ -19,15 +24,17 @@ from pathlib import Path
 import numpy as np
 
 from ..model.lattice import Lattice
+from ..model.loading import BIAS, LoadCase
 
 __all__ = ["Recording", "RecordingError", "read_recording", "write_recording",
            "make_recording", "FORMAT", "SPECIMEN_KEYS", "SIGMA_CHANNELS"]
 
 FORMAT = "panto-recording/1"
 SPECIMEN_KEYS = ("nx", "ny", "pitch_mm", "subdivisions")
+SPECIMEN_OPTIONAL = ("fiber_angle_deg",)
 SIGMA_CHANNELS = ("R_N", "xy_mm")
 HOLD_TOL_MM = 1e-6
-_META_KEYS = ("format", "specimen", "description", "sigma")
+_META_KEYS = ("format", "specimen", "test", "description", "sigma")
 _CORE = ("t_s", "u_mm", "R_N")
 _POS = re.compile(r"^([xy])(\d+)_mm$")
 
@@ -57,6 +64,8 @@ class Recording:
     extra_columns : dict -- name -> ndarray (n,) of unused columns (e.g. ``Ea_Nmm``, N·mm).
     columns : list of str -- column order for writing (as read); unlisted columns go last.
     comments : list of str -- ``#`` lines of the CSV, written back before the header.
+    test : LoadCase -- the test (JSON ``test``; bias extension when absent): ``u_mm`` is the
+        machine's travel and ``R_N`` its reaction along the test's direction.
     """
 
     path: Path | None
@@ -73,6 +82,7 @@ class Recording:
     extra_columns: dict
     columns: list = field(default_factory=list)
     comments: list = field(default_factory=list)
+    test: LoadCase = BIAS
 
     @property
     def n_samples(self) -> int:
@@ -116,13 +126,14 @@ def _real(v) -> bool:
 
 
 def _lattice_from(spec, where: str) -> Lattice:
-    allowed = ", ".join(SPECIMEN_KEYS)
+    allowed = ", ".join(SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
     _need(isinstance(spec, dict), f"{where}key 'specimen' is {spec!r}; expected an object with "
           f"keys {allowed}")
-    unknown = ", ".join(repr(k) for k in spec if k not in SPECIMEN_KEYS)
+    unknown = ", ".join(repr(k) for k in spec if k not in SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
     _need(not unknown, f"{where}key 'specimen' has unknown key(s) {unknown}; allowed keys are {allowed}")
     missing = ", ".join(repr(k) for k in SPECIMEN_KEYS if k not in spec)
-    _need(not missing, f"{where}key 'specimen' lacks key(s) {missing}; expected all of {allowed}")
+    _need(not missing, f"{where}key 'specimen' lacks key(s) {missing}; expected all of "
+          f"{', '.join(SPECIMEN_KEYS)} (and optionally {', '.join(SPECIMEN_OPTIONAL)})")
     for k, v in spec.items():
         _need(_real(v), f"{where}key 'specimen.{k}' is {v!r}; expected a number")
     try:
@@ -159,8 +170,29 @@ def _read_meta(jpath: Path):
     description = meta.get("description", "")
     _need(isinstance(description, str), f"{where}key 'description' is {description!r}; expected a string")
     sigma = _check_sigma(meta.get("sigma", {}), where)
+    test = _test_from(meta.get("test"), lattice, where)
     extra = {k: v for k, v in meta.items() if k not in _META_KEYS}
-    return meta["specimen"], lattice, description, sigma, extra
+    return meta["specimen"], lattice, description, sigma, extra, test
+
+
+def _test_from(obj, lattice: Lattice, where: str) -> LoadCase:
+    """The JSON ``test`` object (None: bias extension), checked against the specimen."""
+    try:
+        test = LoadCase.from_json(obj)
+        if test.kind == "point_load":
+            test.loaded_node(test.lattice(lattice))
+    except ValueError as e:  # LoadCaseError
+        raise RecordingError(f"{where}key 'test': {e}") from None
+    return test
+
+
+def _check_travel(test: LoadCase, u, lines, where: str) -> None:
+    """Compression travels toward −x: u_mm ≤ 0 in every row."""
+    if test.kind == "compression" and (bad := np.flatnonzero(u > 0)).size:
+        r = int(bad[0])
+        raise RecordingError(f"{where}line {lines[r]}: u_mm = {u[r]:.10g} mm > 0, but the test is "
+                             f"compression (the grip travels toward −x, u_mm ≤ 0); use kind "
+                             f"bias_extension for a recording that goes into tension")
 
 
 # ----------------------------------------------------------------- samples
@@ -233,7 +265,7 @@ def _read_samples(cpath: Path, lattice: Lattice) -> dict:
     canon = [f"{m.group(1)}{int(m.group(2))}_mm" if (m := _POS.match(h)) else h for h in header]
     extra = {h: col[h] for h in header if h not in _CORE and not _POS.match(h)}
     return dict(t_s=t, u_mm=u, R_N=col["R_N"], xy=xy, tracked_nodes=tracked,
-                extra_columns=extra, columns=canon, comments=comments)
+                extra_columns=extra, columns=canon, comments=comments), lines
 
 
 # --------------------------------------------------------------- public API
@@ -252,8 +284,10 @@ def read_recording(path) -> Recording:
     missing = " and ".join(str(p) for p in (jpath, cpath) if not p.is_file())
     _need(not missing, f"{missing}: file not found; a recording is two files side by side, "
           f"{jpath.name} (metadata) and {cpath.name} (samples)")
-    specimen, lattice, description, sigma, extra = _read_meta(jpath)
-    return Recording(stem, specimen, lattice, description, sigma, extra, **_read_samples(cpath, lattice))
+    specimen, lattice, description, sigma, extra, test = _read_meta(jpath)
+    samples, lines = _read_samples(cpath, lattice)
+    _check_travel(test, samples["u_mm"], lines, f"{cpath}: ")
+    return Recording(stem, specimen, lattice, description, sigma, extra, **samples, test=test)
 
 
 def _fmt(v: float) -> str:
@@ -280,8 +314,10 @@ def write_recording(rec: Recording, path) -> tuple[Path, Path]:
     table = np.column_stack([np.asarray(avail[c], float) for c in names]).tolist()
     out = [c if c.startswith("#") else "#" + c for c in rec.comments] + [",".join(names)]
     out += [",".join(map(_fmt, row)) for row in table]
-    meta = {"format": FORMAT, "specimen": rec.specimen, "description": rec.description,
-            "sigma": rec.sigma, **rec.meta_extra}
+    meta = {"format": FORMAT, "specimen": rec.specimen}
+    if (test := rec.test.to_json()) is not None:
+        meta["test"] = test
+    meta.update({"description": rec.description, "sigma": rec.sigma, **rec.meta_extra})
     jpath.write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
     cpath.write_text("\n".join(out) + "\n", encoding="utf-8")
     return jpath, cpath
@@ -298,8 +334,9 @@ def _check(rec: Recording, where: str) -> None:
     """Consistency of an in-memory recording (shapes, control, names)."""
     lat, spec, n = rec.lattice, rec.specimen, np.size(rec.u_mm)
     _need(isinstance(lat, Lattice), f"{where}: lattice is {lat!r}; expected a Lattice")
-    _need(isinstance(spec, dict) and set(spec) == set(SPECIMEN_KEYS)
-          and all(spec[k] == v for k, v in lat.spec().items()),
+    _need(isinstance(spec, dict) and set(SPECIMEN_KEYS) <= set(spec) <= set(SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
+          and all(spec.get(k, 90.0 if k == "fiber_angle_deg" else None) == v for k, v in lat.spec().items())
+          and float(spec.get("fiber_angle_deg", 90.0)) == lat.fiber_angle_deg,
           f"{where}: specimen {spec!r} does not match the lattice {lat.spec()}")
     _need(isinstance(rec.description, str), f"{where}: description is {rec.description!r}; expected a string")
     _check_sigma(rec.sigma, f"{where}: ")
@@ -307,6 +344,9 @@ def _check(rec: Recording, where: str) -> None:
     u = np.asarray(rec.u_mm, float)
     _need(u.ndim == 1 and n > 0 and np.isfinite(u).all(), f"{where}: u_mm must be a non-empty 1-D "
           f"array of finite mm (the imposed control); got shape {u.shape}, {np.isnan(u).sum()} NaN")
+    _need(isinstance(rec.test, LoadCase), f"{where}: test is {rec.test!r}; expected a LoadCase")
+    _test_from(rec.test.to_json(), lat, f"{where}: ")
+    _check_travel(rec.test, u, [f"{i + 1} (sample)" for i in range(n)], f"{where}: ")
     _need(np.shape(rec.R_N) == (n,), f"{where}: R_N has shape {np.shape(rec.R_N)}; expected ({n},) like u_mm")
     t = rec.t_s
     _need(t is None or (np.shape(t) == (n,) and np.isfinite(t).all() and (np.diff(t) > 0).all()),
@@ -328,20 +368,23 @@ def _check(rec: Recording, where: str) -> None:
 
 
 def make_recording(lattice: Lattice, u_mm, R_N, xy=None, t_s=None, sigma=None,
-                   description: str = "", extra_columns=None) -> Recording:
+                   description: str = "", extra_columns=None, test: LoadCase = BIAS) -> Recording:
     """Build a recording in memory (e.g. synthetic data); checks shapes.
 
     Parameters
     ----------
     lattice : Lattice -- the specimen.
-    u_mm : array (n,) -- imposed x-displacement of the right grip, mm; finite.
-    R_N : array (n,) -- reaction on the right grip along x, N, positive in tension; NaN allowed.
+    u_mm : array (n,) -- machine travel along the test's direction, mm; finite (bias extension:
+        x-displacement of the right grip).
+    R_N : array (n,) -- machine reaction along the test's direction, N; NaN allowed (bias
+        extension: on the right grip along x, positive in tension).
     xy : array (n, n_main, 2), optional -- main-node positions, mm, NaN where not recorded;
         nodes with no finite value are not tracked (no columns are written for them).
     t_s : array (n,), optional -- time, s, strictly increasing; None for a quasi-static test.
     sigma : dict, optional -- uncertainties, one standard deviation: ``R_N`` in N, ``xy_mm`` in mm.
     description : str -- free text.
     extra_columns : dict, optional -- name -> array (n,) of further columns (``Ea_Nmm``: N·mm).
+    test : LoadCase -- the test (bias extension by default).
     """
     where = "make_recording"
     _need(isinstance(lattice, Lattice), f"{where}: lattice is {lattice!r}; expected a Lattice")
@@ -356,7 +399,7 @@ def make_recording(lattice: Lattice, u_mm, R_N, xy=None, t_s=None, sigma=None,
         xyv = xyv if tracked else None
     extra = {str(k): _arr(v, f"extra column {k!r}", where) for k, v in (extra_columns or {}).items()}
     rec = Recording(None, lattice.spec(), lattice, description, dict(sigma or {}), {},
-                    t, u, R, xyv, tracked, extra)
+                    t, u, R, xyv, tracked, extra, test=test)
     _check(rec, where)
     rec.sigma = _check_sigma(rec.sigma, f"{where}: ")
     return rec
