@@ -39,6 +39,10 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(rep.to_dict(), indent=2))
     else:
+        from ..twin.read import twin_test
+        test = twin_test(rep.stiffness.twin)
+        if test.kind != "bias_extension":
+            print(f"test: {test.label()} (u and R along the test's direction)")
         print(rep.summary())
     ok = rep.passed and (rep.stiffness.uniform or not args.strict)
     return 0 if ok else 1

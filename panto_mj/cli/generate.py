@@ -5,7 +5,7 @@ from pathlib import Path
 
 from ._common import UserError
 from ..model.lattice import Lattice
-from ._common import add_lattice_args, add_stiffness_args
+from ._common import add_lattice_args, add_stiffness_args, add_test_args, test_from_args
 
 # panto_mj.mjcf imports MuJoCo: load it only when the command runs, so that the
 # other commands (and `panto-mj --help`) work even where MuJoCo cannot start
@@ -23,6 +23,7 @@ def add_arguments(p):
     p.epilog = EPILOG
     add_lattice_args(p)
     add_stiffness_args(p, required=True)
+    add_test_args(p)
     p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
     p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
                    help="bending law: b(1+cos β) of Eq. 1 (default; carried to x⁴ by MuJoCo's "
@@ -50,15 +51,18 @@ def run(args) -> int:
     if isinstance(args.nx, int) and isinstance(args.ny, int) and isinstance(args.subdivisions, int) \
             and args.nx > 0 and args.ny > 0 and args.subdivisions > 0:
         check_size(args.nx, args.ny, args.subdivisions)      # before building a huge lattice
-    lat = Lattice(args.nx, args.ny, args.pitch, args.subdivisions)
+    lat = Lattice(args.nx, args.ny, args.pitch, args.subdivisions, args.fiber_angle)
+    test = test_from_args(args)
+    u_max = -abs(args.u_max) if test.kind == "compression" else args.u_max
     for k in ("a", "b", "s"):
         v = getattr(args, k)
         if not v > 0:
             raise UserError(f"--{k} {v}: stiffness must be > 0 ({'N/mm' if k == 'a' else 'N·mm'})")
-    spec = generate(lat, args.a, args.b, args.s, u_max=args.u_max, bending=args.bending, layout=args.layout,
+    spec = generate(lat, args.a, args.b, args.s, u_max=u_max, bending=args.bending, layout=args.layout, test=test,
                     visual=VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap))
     write_model(spec, out)
-    print(f"{lat.describe()}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm "
+    what = "" if test.kind == "bias_extension" else f"; test {test.label()}"
+    print(f"{test.lattice(lat).describe()}{what}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm "
           f"({args.bending} bending), layout {args.layout}")
     print(f"wrote {out}")
     if args.scene:

@@ -41,7 +41,7 @@ import numpy as np
 from ..errors import InputError
 from .forward import Forward, ForwardError, Prediction
 from ..twin.options import dof_stiffness, MjcfError
-from ..twin.read import read_twin
+from ..twin.read import read_twin, twin_test
 from ..twin.spec import model_to_spec
 from ..twin.springs import _law_poly
 from ..model.params import ModelSpec
@@ -248,7 +248,7 @@ class MujocoForward(Forward):
             else:
                 sim.restore(hist[0][1])
                 try:
-                    sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max))
+                    sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw)))
                 except (MjcfError, IndexError, KeyError, ValueError):
                     pass          # twins with extra points: start from the reference pose
             at_max = sim.tau * 10 > o.tau_max_s * (1 + 1e-9)

@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from .lattice import Lattice
 
-__all__ = ["LoadCase", "LoadCaseError", "KINDS", "BIAS"]
+__all__ = ["LoadCase", "LoadCaseError", "KINDS", "BIAS", "test_of"]
 
 KINDS = ("bias_extension", "shear", "point_load", "compression")
 _OPTIONS = ("node", "direction_deg", "misalignment_deg")
@@ -198,3 +198,8 @@ class LoadCase:
 
 
 BIAS = LoadCase()
+
+
+def test_of(model) -> LoadCase:
+    """The LoadCase a model was built for (bias extension for models built before tests existed)."""
+    return model.meta.get("test", BIAS)

@@ -21,7 +21,7 @@ import numpy as np
 from ..model.laws import Cosine, Polynomial, Quadratic
 from ..model.lattice import Lattice
 from .options import MjcfError
-from .read import read_twin, Twin
+from .read import read_twin, twin_test, Twin
 from ..model.assembly import Model, build_model
 from ..model.terms import Angle, Axial
 
@@ -193,7 +193,7 @@ def read_stiffness(source) -> Stiffnesses:
     """
     tw = source if isinstance(source, Twin) else read_twin(source)
     ks, polys, laws, devs = {}, {}, {}, []
-    base = build_model(tw.lattice, (1.0, 1.0, 1.0), u_max=tw.meta["u_max_mm"])
+    base = build_model(tw.lattice, (1.0, 1.0, 1.0), u_max=tw.meta["u_max_mm"], test=twin_test(tw))
     common = {}
     for f in tw.meta["families"]:
         fi = f["index"]
@@ -259,7 +259,7 @@ def twin_to_model(source) -> tuple[Model, Stiffnesses]:
     st = source if isinstance(source, Stiffnesses) else read_stiffness(source)
     tw = st.twin
     meta = tw.meta
-    base = build_model(tw.lattice, (1.0, 1.0, 1.0), u_max=meta["u_max_mm"])
+    base = build_model(tw.lattice, (1.0, 1.0, 1.0), u_max=meta["u_max_mm"], test=twin_test(tw))
     fams = []
     for f in meta["families"]:
         fi = f["index"]

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..model.assembly import Model, build_model
+from ..model.loading import test_of
 from ..model.dissipative import ViscousAngle
 from ..model.effects.grip_compliance import GripCompliance
 from ..model.terms import Tie
@@ -35,7 +36,8 @@ def grip_tie(model: Model):
     """(family index, machine point) when ``model`` has the grip-compliance layout, else None."""
     if len(model.X0) != model.lattice.n_nodes + 1:
         return None
-    ref = GripCompliance().apply(build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max),
+    ref = GripCompliance().apply(build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max,
+                                             test=test_of(model)),
                                  {"k_grip": 1.0})
     if not (np.allclose(model.X0, ref.X0, atol=1e-12) and np.array_equal(model.dof, ref.dof)
             and np.allclose(model.ubar, ref.ubar)):

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..model.assembly import Model, build_model
 from ..model.lattice import Lattice
+from ..model.loading import test_of
 from ..model.terms import Tie
 from .effects import EffectCarriers, grip_tie as _grip_tie
 from .options import _ang, _HINGE, _SLIDE, LAYOUTS, MjcfError, VisualOptions
@@ -62,8 +63,14 @@ class _Plan(SpringCarriers, EffectCarriers):
         self.link_slide: dict[int, str] = {}
         self.hinges: list[list] = []               # per body: hinge joint names from the world
         left, right = set(lat.left_grip.tolist()), set(lat.right_grip.tolist())
+        test = test_of(model)
         self.grip_tie = _grip_tie(model)           # (family, machine point) of grip compliance, or None
         gr = 2 if self.grip_tie else 1             # body index of the right grip
+        axis = (float(test.direction[0]), float(test.direction[1]), 0.0)   # the machine's travel
+        # point load: the machine holds one main node by a pin, on a slide along its direction
+        self.pinned = test.loaded_node(lat) if test.kind == "point_load" else None
+        if self.pinned is not None and (layout != "star" or self.grip_tie):
+            raise MjcfError(f"point_load twins need layout 'star' and no grip compliance (got layout {layout!r})")
         self.grip_of = {p: 0 for p in left} | {p: gr for p in right}
         self.site_points = {0: [], gr: []}
 
@@ -77,8 +84,8 @@ class _Plan(SpringCarriers, EffectCarriers):
             self._add_body(_Body("grip_right", -1, 1, cx(right), 0.0,
                                  joints=[("grip_tie", _SLIDE, (1, 0, 0), (0, 0, 0))]))
         else:
-            self._add_body(_Body("grip_right", -1, -1, cx(right), 0.0,
-                                 joints=[("grip_x", _SLIDE, (1, 0, 0), (0, 0, 0))]))
+            at = X0[self.pinned].copy() if self.pinned is not None else cx(right)
+            self._add_body(_Body("grip_right", -1, -1, at, 0.0, joints=[("grip_x", _SLIDE, axis, (0, 0, 0))]))
         for g, pts in ((0, sorted(left)), (gr, sorted(right))):
             for p in pts:
                 self.site_points[g].append(p)
@@ -141,10 +148,14 @@ class _Plan(SpringCarriers, EffectCarriers):
             (seq1, z1), rest = rays[c][0], rays[c][1:]
             th = _ang(X0[seq1[1]] - X0[c])
             name = self._new_copy(c)
-            root = self._add_body(_Body(name, c, -1, X0[c].copy(), th, joints=[
-                (f"{name}_x", _SLIDE, (1, 0, 0), (0, 0, 0)),
-                (f"{name}_y", _SLIDE, (0, 1, 0), (0, 0, 0)),
-                (f"{name}_r", _HINGE, (0, 0, 1), (0, 0, 0))]))
+            if c == self.pinned:   # a pin on the machine's slide: the node turns, it does not translate
+                root = self._add_body(_Body(name, c, 1, X0[c].copy(), th, joints=[
+                    (f"{name}_r", _HINGE, (0, 0, 1), (0, 0, 0))]))
+            else:
+                root = self._add_body(_Body(name, c, -1, X0[c].copy(), th, joints=[
+                    (f"{name}_x", _SLIDE, (1, 0, 0), (0, 0, 0)),
+                    (f"{name}_y", _SLIDE, (0, 1, 0), (0, 0, 0)),
+                    (f"{name}_r", _HINGE, (0, 0, 1), (0, 0, 0))]))
             self._register(c, root)
             # the first ray's first link is rigid with the root: a slide only
             b1 = seq1[1]
@@ -262,7 +273,7 @@ def _check_boundary(model: Model):
     lat = model.lattice
     if _grip_tie(model) is not None:
         return
-    ref = build_model(lat, (1.0, 1.0, 1.0), u_max=model.u_max)
+    ref = build_model(lat, (1.0, 1.0, 1.0), u_max=model.u_max, test=test_of(model))
     if any(isinstance(f, Tie) for f in model.families) and len(model.X0) > lat.n_nodes:
         kinds = sorted({f.kind for f in model.families if isinstance(f, Tie)})
         raise MjcfError(f"Tie families of kind {kinds} on {len(model.X0) - lat.n_nodes} added points: only "
@@ -273,6 +284,6 @@ def _check_boundary(model: Model):
         raise MjcfError(f"the model has {len(model.X0)} points, the lattice {lat.n_nodes}: points added "
                         f"by a modifier have no MJCF form yet")
     if not (np.array_equal(model.dof, ref.dof) and np.allclose(model.ubar, ref.ubar)):
-        raise MjcfError("the model's boundary conditions differ from the bias-extension grips "
-                        "(left fixed, right moving along x with clamped fiber ends); the MJCF "
-                        "generator supports only those")
+        raise MjcfError(f"the model's boundary conditions differ from those of its test "
+                        f"({test_of(model).label()}: see panto_mj.model.loading); the MJCF generator "
+                        f"supports only those")

@@ -47,7 +47,7 @@ import mujoco
 import numpy as np
 
 from .options import apply_dynamics, dof_stiffness, Dynamics
-from .read import qpos_from_positions, read_twin, Twin
+from .read import qpos_from_positions, read_twin, twin_test, Twin
 from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
                       element_energies)
 
@@ -289,7 +289,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             elif options.predictor == "secant" and k == 0 and not np.any(hist[0][1][0]):
                 # first point from the reference pose: an affine stretch along x as the guess
                 sim.restore(hist[0][1])
-                sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max))
+                sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw)))
             else:
                 sim.restore(hist[-1][1])
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
@@ -331,14 +331,20 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                      sim.tw, options)
 
 
-def _affine_guess(lat, u_mm):
-    """Points moved along x in proportion to their distance from the left grip (grips exact), mm."""
+def _affine_guess(lat, u_mm, test=None):
+    """Points moved along the test's travel in proportion to their distance from the left grip, mm.
+
+    The machine's points (right grip, or the point load's node) move exactly u_mm, the left grip not.
+    """
+    from ..model.loading import BIAS
+    test = test or BIAS
     X = lat.X0.copy()
-    x0, x1 = X[lat.left_grip, 0].max(), X[lat.right_grip, 0].min()
+    moved = lat.right_grip if len(lat.right_grip) else np.array([test.loaded_node(lat)])
+    x0, x1 = X[lat.left_grip, 0].max(), X[moved, 0].min()
     f = np.clip((lat.X0[:, 0] - x0) / (x1 - x0), 0.0, 1.0)
-    f[lat.right_grip] = 1.0
+    f[moved] = 1.0
     f[lat.left_grip] = 0.0
-    X[:, 0] += u_mm * f
+    X += u_mm * f[:, None] * test.direction
     return X
 
 

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..model.assembly import Model
 from ..model.lattice import Lattice, LatticeError
+from ..model.loading import LoadCase
 from .options import _ang, _wrap, FORMAT, TEXT_NAME, _NAME, _HINGE, _SLIDE, MjcfError
 
 __all__ = ['Twin', 'read_twin', 'qpos_from_positions', 'energy_check']
@@ -135,9 +136,14 @@ def read_twin(source) -> Twin:
     if meta.get("format") != FORMAT:
         raise MjcfError(f"{where}: metadata format {meta.get('format')!r}, expected {FORMAT!r}")
     try:
-        lat = Lattice(**{k: meta["specimen"][k] for k in ("nx", "ny", "pitch_mm", "subdivisions")})
+        lat = Lattice(**{k: meta["specimen"][k] for k in ("nx", "ny", "pitch_mm", "subdivisions")},
+                      fiber_angle_deg=meta["specimen"].get("fiber_angle_deg", 90.0))
     except (KeyError, TypeError, LatticeError) as exc:
         raise MjcfError(f"{where}: metadata 'specimen' is not a lattice ({exc})") from None
+    try:
+        lat = LoadCase.from_json(meta.get("test")).lattice(lat)
+    except ValueError as exc:
+        raise MjcfError(f"{where}: metadata 'test' is not a test ({exc}); regenerate the model") from None
 
     def bid(name, what):
         i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
@@ -223,7 +229,9 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
         if m.body_jntnum[b] == 1 and m.jnt_type[m.body_jntadr[b]] == _SLIDE and b in bp:
             stretch_child[int(m.body_parentid[b])] = b
     ang = np.zeros(m.nbody)
-    gx = X[lat.right_grip[0], 0] - X0[lat.right_grip[0], 0]
+    test = twin_test(tw)
+    ref = lat.right_grip[0] if len(lat.right_grip) else test.loaded_node(lat)
+    gx = float((X[ref] - X0[ref]) @ test.direction)          # the machine's travel along its direction
     for b in range(1, m.nbody):
         par = int(m.body_parentid[b])
         jn = list(range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b]))
@@ -251,6 +259,11 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
             q[adr[0]], q[adr[1]] = c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1]
             ang[b] = _ang(sgn * (X[p] - X[o]))
             q[adr[2]] = _wrap(ang[b] - ang0[b])
+        elif types == [_HINGE] and p is not None:  # a pinned root on the machine's slide (point load)
+            o = bp[stretch_child[b]]
+            sgn = 1.0 if abs(_wrap(_ang(X0[p] - X0[o]) - ang0[b])) < 1e-6 else -1.0
+            ang[b] = _ang(sgn * (X[p] - X[o]))
+            q[adr[0]] = _wrap(ang[b] - ang0[b])
         elif types == [_SLIDE]:  # near end of a free root link: slides back along it
             pp = bp[par]
             q[adr[0]] = np.hypot(*(X[pp] - X[p])) - np.hypot(*(X0[pp] - X0[p]))
@@ -266,6 +279,11 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
         else:
             raise MjcfError(f"body {name!r}: joints of types {types} are not of a panto_mj twin")
     return q
+
+
+def twin_test(tw):
+    """The LoadCase of a twin (from its metadata; bias extension when absent)."""
+    return LoadCase.from_json(tw.meta.get("test"))
 
 
 def energy_check(tw: Twin, model: Model, q: np.ndarray, lam: float) -> tuple[float, float]:

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from ..model.assembly import Model, Stiffness, build_model
+from ..model.loading import BIAS, test_of
 from ..model.lattice import Lattice
 from ..model.terms import Axial
 from .options import FORMAT, TEXT_NAME, Dynamics, VisualOptions, _set_options, apply_dynamics, check_size, MjcfError
@@ -136,7 +137,10 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
         if b.name == "grip_machine":  # grip compliance: the machine's crosshead (needs a mass)
             body.add_geom(default=d_vis, type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[visual.beam_mm, 0, 0],
                           density=1e-6, name="grip_machine")
-        if bi in plan.site_points:
+        if bi in plan.site_points and not plan.site_points[bi]:   # point load: the machine's pin
+            body.add_geom(default=d_vis, type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[visual.beam_mm, 0, 0],
+                          density=1e-6, name=b.name)
+        elif bi in plan.site_points:
             pts = plan.site_points[bi]
             ys = X0[pts, 1]
             h = (ys.max() - ys.min()) / 2 + 2 * visual.beam_mm
@@ -182,6 +186,7 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
             "layout": layout, "cosine": plan.cosine,
             "stiffness": {k: model.meta[k] for k in ("a_N_per_mm", "b_Nmm", "s_Nmm") if k in model.meta},
             "bending": model.meta.get("bending"),
+            **({} if (tj := test_of(model).to_json()) is None else {"test": tj}),
             "families": plan.families_meta,
             "dynamics": {"tau_s": dynamics.tau_s, "zeta": dynamics.zeta},
             "visual": {k: getattr(visual, k) for k in VisualOptions.__dataclass_fields__},
@@ -206,10 +211,11 @@ def _apply_dynamics_spec(spec, dyn: Dynamics):
 
 
 def generate(lattice: Lattice, a: float, b: float, s: float, *, u_max: float = 12.0,
-             bending: str = "cosine", **options) -> mujoco.MjSpec:
+             bending: str = "cosine", test=BIAS, **options) -> mujoco.MjSpec:
     """Twin of the paper's model of ``lattice`` with stiffnesses a (N/mm), b and s (N·mm).
 
     ``u_max`` is the grip travel at λ = 1, mm; ``bending`` 'cosine' (Eq. 1) or
     'quadratic'; other options go to :func:`model_to_spec`.
     """
-    return model_to_spec(build_model(lattice, Stiffness(a, b, s), u_max=u_max, bending=bending), **options)
+    return model_to_spec(build_model(lattice, Stiffness(a, b, s), u_max=u_max, bending=bending, test=test),
+                         **options)

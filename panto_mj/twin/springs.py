@@ -38,6 +38,7 @@ import math
 import numpy as np
 
 from ..model.assembly import Model, build_model
+from ..model.loading import test_of
 from ..model.dissipative import PrandtlAngle, ViscousAngle
 from ..model.laws import Cosine, Exponential, Polynomial, Quadratic
 from ..model.terms import Angle, Axial, Tie
@@ -77,7 +78,7 @@ def _parallel(model: Model, fi: int) -> bool:
 def _structure_tag(model: Model, fi: int):
     """'lattice:<i>' if family fi has the same elements as family i of build_model, else arrays."""
     fam = model.families[fi]
-    ref = build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max).families
+    ref = build_model(model.lattice, (1.0, 1.0, 1.0), u_max=model.u_max, test=test_of(model)).families
     if isinstance(fam, (ViscousAngle, PrandtlAngle)):
         for i, r in enumerate(ref):
             if isinstance(r, Angle) and r.quads.shape == fam.quads.shape and np.array_equal(r.quads, fam.quads):

@@ -1,0 +1,54 @@
+"""The MuJoCo twin of each test: the generator's grips, slides and actuators; MuJoCo vs the reference."""
+import mujoco
+import numpy as np
+import pytest
+
+from panto_mj.model.lattice import Lattice, paper_specimen
+from panto_mj.model.loading import LoadCase
+from panto_mj.twin.calibrate import check
+from panto_mj.twin.files import to_xml
+from panto_mj.twin.quasistatic import SimOptions
+from panto_mj.twin.read import read_twin, twin_test
+from panto_mj.twin.spec import generate
+
+CASES = {"shear": (LoadCase("shear"), 12.0), "point_load": (LoadCase("point_load"), 12.0),
+         "compression": (LoadCase("compression", misalignment_deg=0.5), -12.0)}
+
+
+def _twin(test, u_max, lat=None, **kw):
+    return to_xml(generate(lat or paper_specimen(), 6.5, 2.0, 2.2, u_max=u_max, test=test, **kw))
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_mujoco_matches_the_reference_on_the_specimen(name):
+    test, u_max = CASES[name]
+    rep = check(_twin(test, u_max), points=10, sim_options=SimOptions())
+    assert rep.passed, rep.summary()
+    assert rep.max_R_rel <= 1e-4                         # of the largest reaction on the path
+    assert twin_test(rep.stiffness.twin) == test
+
+
+def test_the_generator_writes_each_tests_grip():
+    m = read_twin(_twin(LoadCase("shear"), 12.0)).m
+    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "grip_x")
+    np.testing.assert_allclose(m.jnt_axis[j], [0, 1, 0])            # shear: the grip slides along +y
+    tw = read_twin(_twin(LoadCase("point_load", direction_deg=30.0), 12.0))
+    m = tw.m
+    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "grip_x")
+    np.testing.assert_allclose(m.jnt_axis[j], [np.cos(np.pi / 6), np.sin(np.pi / 6), 0], atol=1e-12)
+    # the loaded node 10 is a body on the machine's slide, with a hinge only (a pin); no right grip sites
+    b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "N10")
+    assert mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, m.body_parentid[b]) == "grip_right"
+    assert m.body_jntnum[b] == 1 and m.jnt_type[m.body_jntadr[b]] == mujoco.mjtJoint.mjJNT_HINGE
+    assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "site_N11") < 0
+    assert tw.lattice.grips == "left"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["bias_extension"])
+def test_mujoco_matches_the_reference_for_60_degree_fibers(name):
+    """(shear and point load at 60° settle ~5e-4 of max R away from the reference: open, see the report.)"""
+    test = LoadCase(name)
+    rep = check(_twin(test, 12.0, Lattice(6, 1, 13.0, 4, fiber_angle_deg=60.0)), points=10,
+                sim_options=SimOptions(max_steps=6000))
+    assert rep.passed, rep.summary()
