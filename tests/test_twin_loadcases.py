@@ -52,3 +52,20 @@ def test_mujoco_matches_the_reference_for_60_degree_fibers(name):
     rep = check(_twin(test, 12.0, Lattice(6, 1, 13.0, 4, fiber_angle_deg=60.0)), points=10,
                 sim_options=SimOptions(max_steps=6000))
     assert rep.passed, rep.summary()
+
+
+def test_montage_of_three_tests_draws_each_deformed_specimen():
+    from pathlib import Path
+    from panto_mj.io.recording import read_recording
+    from panto_mj.viz.test_montage import render_test_montage
+    data = Path(__file__).resolve().parents[1] / "data" / "tests"
+    recs = [read_recording(data / n) for n in ("bias", "shear", "point")]
+    img = render_test_montage(recs, width=480)
+    assert img.shape[1] == 480 and img.ndim == 3
+    # three panels stacked; each differs from the others (different specimens and deformations)
+    h = img.shape[0] // 3
+    panels = [img[k * h:(k + 1) * h].astype(float) for k in range(3)]
+    for i in range(3):
+        assert panels[i].std() > 10                    # something is drawn
+        for j in range(i + 1, 3):
+            assert np.abs(panels[i] - panels[j]).mean() > 5

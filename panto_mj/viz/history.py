@@ -129,7 +129,9 @@ def _twin_model(tw):
     st = meta.get("stiffness") or {}
     abs_ = tuple(float(st.get(k, 1.0)) for k in ("a_N_per_mm", "b_Nmm", "s_Nmm"))
     bending = meta.get("bending") if meta.get("bending") in ("cosine", "quadratic") else "cosine"
-    model = build_model(tw.lattice, abs_, u_max=float(meta.get("u_max_mm", 12.0)), bending=bending)
+    from ..model.loading import LoadCase
+    model = build_model(tw.lattice, abs_, u_max=float(meta.get("u_max_mm", 12.0)), bending=bending,
+                        test=LoadCase.from_json(meta.get("test")))
     fams = list(model.families)
     for f in meta.get("families", []):
         sts = f.get("structure")
@@ -256,7 +258,9 @@ def history_from_recording(rec, samples=None, stiffness=None, u_max: float | Non
         stiffness, how = recording_stiffness(rec), "from the recording's JSON"
     if stiffness is None:
         stiffness, how = BEST_FIT, "the seed paper's best fit"
-    model = build_model(lat, tuple(stiffness), u_max=u_max)
+    from ..model.loading import BIAS
+    model = build_model(lat, tuple(stiffness), u_max=u_max, test=getattr(rec, "test", BIAS))
+    lat = model.lattice                       # with the test's grips (a point load has no right grip)
     lam = rec.u_mm[samples] / u_max
     # free reference states (start of every pinned solve, and the untracked nodes)
     order = np.unique(np.abs(lam))
@@ -372,7 +376,7 @@ def load_history(source, frames: int = 50, lambdas=DEFAULT_LAMBDAS, stiffness=No
         n = obj.n_samples
         fi = np.unique(np.linspace(0, n - 1, min(frames, n)).round().astype(int))
         um = u_max if u_max is not None else (float(np.max(np.abs(obj.u_mm))) or 1.0)
-        lam_all = obj.u_mm / um
+        lam_all = np.abs(obj.u_mm) / um          # |u|: a compression's montage follows its travel
         mi = [int(np.argmin(np.abs(lam_all - x))) for x in lambdas]
         allidx = np.unique(np.concatenate([fi, mi]).astype(int))
         h = history_from_recording(obj, allidx, stiffness, um, stiffness_from)

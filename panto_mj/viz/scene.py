@@ -276,6 +276,8 @@ class LatticeRenderer:
             self._geom(mj.mjtGeom.mjGEOM_CYLINDER, [st.pivot_mm / 2, hh, 0], [X[p, 0], X[p, 1], 0.0],
                        st.pivot_rgb, specular=0.2)
         for grip in (lat.left_grip, lat.right_grip):
+            if len(grip) == 0:      # a point load has no right grip
+                continue
             G = X[grip]
             inner_left = grip is lat.right_grip  # the right grip's lattice side is its left
             gx0, gx1 = G[:, 0].min(), G[:, 0].max()
