@@ -114,3 +114,12 @@ def test_joint_coverage_over_noise_seeds():
         f = fit(rs)
         z.append([(f.params[k] - v) / f.stderr[k] for k, v in make_tests.TRUTH.items()])
     assert np.all(np.abs(z) < 3)
+
+
+@pytest.mark.slow
+def test_diagnose_takes_several_tests_of_one_specimen(recs):
+    from panto_mj.discover.diagnose import diagnose
+    d = diagnose(recs[:2], jobs=1)                       # bias and shear of the 6x1 specimen, no missing physics
+    assert d.report["verdict"] == "none"
+    with pytest.raises(ValueError, match="one specimen.*tests may differ"):
+        diagnose([recs[0], recs[2]], jobs=1)

@@ -220,8 +220,10 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
         raise InputError("no recording to diagnose")
     lat = recs[0].lattice
     if any(r.lattice.spec() != lat.spec() for r in recs):
-        raise InputError("diagnose takes recordings of one specimen; they differ: "
-                         + ", ".join(str(r.lattice.spec()) for r in recs))
+        raise InputError("diagnose takes recordings of one specimen (their tests may differ, e.g. bias "
+                         "extension and shear; a local effect is placed on one lattice); they differ: "
+                         + ", ".join(str(r.lattice.spec()) for r in recs)
+                         + ". Fit several specimens of one material with `panto-mj fit`")
     for r in recs:
         if np.isfinite(r.R_N).sum() < 10:
             raise InputError(f"{r.path or 'recording'}: fewer than 10 force samples; too few to judge a "

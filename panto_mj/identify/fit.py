@@ -29,6 +29,7 @@ through :mod:`panto_mj.effects` and the same fitting code.
 """
 from __future__ import annotations
 
+import dataclasses
 import enum
 import time
 from dataclasses import dataclass, field
@@ -411,6 +412,8 @@ def recording_specs(recs, spec: ModelSpec | None = None):
     if same:
         umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
         spec = spec or ModelSpec(lat, u_max=umax, test=recs[0].test)
+        if spec.test != recs[0].test:          # a template spec (e.g. diagnosis): the recordings' test
+            spec = dataclasses.replace(spec, test=recs[0].test)
         if spec.lattice.spec() != lat.spec():
             raise InputError(f"recordings of specimen {lat.spec()}; the model is {spec.lattice.spec()}")
         if spec.u_max != umax:

@@ -70,8 +70,8 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
     -------
     list of (χ², θ) sorted by χ² (–, dict); points whose solve failed are left out.
     """
-    from .fit import SOLVE_ERRORS
-    fwds = [forward(r, spec) for r in recs]
+    from .fit import SOLVE_ERRORS, recording_specs
+    fwds = [forward(r, sp) for r, sp in zip(recs, recording_specs(recs, spec)[1])]
     free = {p.name: p for p in spec.free_params}
     fixed_scale = [k for k in spec.fixed if k in ("a", "b", "s")]
     sR, sx = sigma.get("R_N", 1.0), sigma.get("xy_mm", 1.0)
