@@ -69,3 +69,14 @@ def test_montage_of_three_tests_draws_each_deformed_specimen():
         assert panels[i].std() > 10                    # something is drawn
         for j in range(i + 1, 3):
             assert np.abs(panels[i] - panels[j]).mean() > 5
+
+
+def test_a_simulated_recording_says_its_test(tmp_path):
+    from panto_mj.io.recording import read_recording, write_recording
+    from panto_mj.twin.quasistatic import simulate
+    test = LoadCase("point_load", direction_deg=60.0)
+    sim = simulate(read_twin(_twin(test, 6.0)), SimOptions(points=3))
+    write_recording(sim.to_recording(), tmp_path / "sim")
+    rec = read_recording(tmp_path / "sim")
+    assert rec.test == test and rec.lattice.spec() == paper_specimen().spec()
+    np.testing.assert_allclose(rec.u_mm, [2.0, 4.0, 6.0], atol=1e-6)

@@ -202,7 +202,10 @@ class SimResult:
 
     def to_recording(self, description: str = ""):
         """A :class:`panto_mj.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
-        return make_recording(self.twin.lattice, self.u_mm, self.R, xy=self.main_xy,
+        from .read import twin_test
+        test = twin_test(self.twin)
+        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R,
+                              xy=self.main_xy, test=test,
                               description=description or "MuJoCo quasi-static simulation (panto_mj)",
                               extra_columns={"Ea_Nmm": self.Ea, "Eb_Nmm": self.Eb, "Es_Nmm": self.Es})
 
