@@ -57,7 +57,7 @@ def test_mujoco_matches_the_reference_for_60_degree_fibers(name):
 def test_montage_of_three_tests_draws_each_deformed_specimen():
     from pathlib import Path
     from panto_mj.io.recording import read_recording
-    from panto_mj.viz.test_montage import render_test_montage
+    from panto_mj.viz.montage_tests import render_test_montage
     data = Path(__file__).resolve().parents[1] / "data" / "tests"
     recs = [read_recording(data / n) for n in ("bias", "shear", "point")]
     img = render_test_montage(recs, width=480)

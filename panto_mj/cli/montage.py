@@ -22,7 +22,7 @@ def run(args) -> int:
     from PIL import Image
     from ..io.recording import read_recording
     from ..viz.render import RenderError
-    from ..viz.test_montage import render_test_montage
+    from ..viz.montage_tests import render_test_montage
     if not 256 <= args.width <= 8192:
         raise UserError(f"--width {args.width}: must be between 256 and 8192 pixels")
     st = None
