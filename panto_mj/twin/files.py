@@ -12,21 +12,29 @@ import mujoco
 import numpy as np
 
 from ..model.lattice import Lattice
+from .cache import store
 from .read import read_twin
+from .registry import named
 from .spec import model_to_spec
 
 __all__ = ['to_xml', 'write_model', 'write_scene', 'write_improved_model']
 
 
 def to_xml(spec: mujoco.MjSpec) -> str:
+    """The MJCF of ``spec`` at full double precision (see :func:`_to_xml`)."""
+    return _to_xml(spec)[0]
+
+
+def _to_xml(spec: mujoco.MjSpec) -> tuple[str, mujoco.MjModel]:
     """The MJCF of ``spec`` with every number that matters at full double precision.
 
     ``MjSpec.to_xml`` prints 6 significant digits, which would move the points
     by ~1e-6 mm and round stiffnesses such as −b/6; the attributes of named
     bodies, joints, sites and tendons are re-written here from the spec's own
-    values (``repr`` of each double), so a file round trip is exact.
+    values (``repr`` of each double), and the geoms' compiled placements, so a
+    file compiles to the spec's model bit for bit.  Returns the text and that model.
     """
-    spec.compile()
+    m = spec.compile()
     root = ET.fromstring(spec.to_xml())
     num = lambda v: " ".join(repr(float(x)) for x in np.atleast_1d(v))
 
@@ -38,8 +46,7 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             v = getattr(obj, a)
             if np.any(np.asarray(v) != 0):
                 el.set(a, num(v))
-    bodies = {b.name: b for b in spec.bodies if b.name}
-    joints = {j.name: j for j in spec.joints if j.name}
+    bodies, joints = named(spec, m)
     sites = {x.name: x for x in spec.sites if x.name}
     tendons = {t.name: t for t in spec.tendons if t.name}
     for el in root.iter():
@@ -59,14 +66,24 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             el.text = None
         elif el.tag == "fixed" and name in tendons:
             put(el, tendons[name], ("stiffness", "springlength"), ("damping", "frictionloss"))
+        elif el.tag == "geom":
+            # the compiled placement and size (links are given by fromto): a reload compiles
+            # to the same masses and inertias bit for bit, so the spec's model can seed the cache
+            g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, name)
+            for a, v in (("size", m.geom_size), ("pos", m.geom_pos), ("quat", m.geom_quat)):
+                if g >= 0 and el.get(a) is not None:
+                    el.set(a, num(v[g][:len(el.get(a).split())]))
     ET.indent(root, "  ")
-    return ET.tostring(root, encoding="unicode") + "\n"
+    return ET.tostring(root, encoding="unicode") + "\n", m
 
 
 def write_model(spec: mujoco.MjSpec, path) -> Path:
     """Write the MJCF of ``spec`` to ``path`` at full precision (:func:`to_xml`); returns the path."""
     path = Path(path)
-    path.write_text(to_xml(spec))
+    text, m = _to_xml(spec)
+    data = text.encode()
+    path.write_bytes(data)
+    store(data, m)                # the file compiles to m bit for bit: its first load is a cache hit
     return path
 
 

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..model.assembly import Model
 from ..model.lattice import Lattice, LatticeError
+from .cache import load_model
 from .options import _ang, _wrap, FORMAT, TEXT_NAME, _NAME, _HINGE, _SLIDE, MjcfError
 
 __all__ = ['Twin', 'read_twin', 'qpos_from_positions', 'energy_check']
@@ -116,7 +117,7 @@ def read_twin(source) -> Twin:
                 path = Path(s)
                 if not path.is_file():
                     raise MjcfError(f"{path}: no such file; give the path of an MJCF written by panto-mj generate")
-                m = mujoco.MjModel.from_xml_path(str(path))
+                m = load_model(path)
     except ValueError as exc:
         if isinstance(exc, MjcfError):
             raise

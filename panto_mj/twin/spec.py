@@ -11,8 +11,10 @@ import numpy as np
 from ..model.assembly import Model, Stiffness, build_model
 from ..model.lattice import Lattice
 from ..model.terms import Axial
-from .options import FORMAT, TEXT_NAME, Dynamics, VisualOptions, _set_options, apply_dynamics, check_size, MjcfError
+from .options import FORMAT, TEXT_NAME, Dynamics, VisualOptions, _set_options, check_size, MjcfError
+from .joint_dynamics import joint_dynamics
 from .plan import _Plan
+from .registry import remember
 
 __all__ = ['model_to_spec', 'generate']
 
@@ -98,11 +100,15 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
     d_vis.site.group = 3
     d_vis.site.size = [0.3 * r, 0, 0]
 
+    kp = dynamics.grip_kp_N_per_mm
+    if kp is None:
+        kp = 1e3 * max([float(np.max(f.k)) for f in model.families if isinstance(f, Axial)] + [1.0])
+    jdyn = joint_dynamics(plan, dynamics, kp)     # final armature and damping: no compile needed
     X0 = lat.X0
     jname = {jn: plan.joint_spring[jn][0] if jn in plan.joint_spring else jn
              for b in plan.bodies for jn, *_ in b.joints}
     pivots = set(lat.pivots.tolist())
-    sb = []
+    sb, sj = [], []
     for bi, b in enumerate(plan.bodies):
         par = spec.worldbody if b.parent < 0 else sb[b.parent]
         if b.parent < 0:
@@ -118,7 +124,10 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
                             quat=[math.cos(da / 2), 0.0, 0.0, math.sin(da / 2)])
         sb.append(body)
         for jn, jt, ax, jp in b.joints:
-            j = body.add_joint(name=jname[jn], type=jt, axis=list(ax), pos=list(jp))
+            arm, damp = jdyn[jname[jn]]
+            j = body.add_joint(name=jname[jn], type=jt, axis=list(ax), pos=list(jp), armature=arm,
+                               damping=[damp, 0.0, 0.0])
+            sj.append(j)
             if jn in plan.joint_spring:
                 _, poly, off = plan.joint_spring[jn]
                 j.stiffness = poly.tolist()
@@ -171,9 +180,6 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
         eq.data[:3] = [0.0, 0.0, 0.0]
         del anchor2  # the compiler computes the second anchor from the reference pose
 
-    kp = dynamics.grip_kp_N_per_mm
-    if kp is None:
-        kp = 1e3 * max([float(np.max(f.k)) for f in model.families if isinstance(f, Axial)] + [1.0])
     act = spec.add_actuator(name="grip_drive", target="grip_x", trntype=mujoco.mjtTrn.mjTRN_JOINT)
     act.set_to_position(kp=kp, kv=0.0)
     act.ctrlrange = [-10.0 * abs(model.u_max) - 1, 10.0 * abs(model.u_max) + 1]
@@ -189,19 +195,8 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
     if plan.grip_tie is not None:
         meta["grip_tie"] = {"family": plan.grip_tie[0], "machine_point": plan.grip_tie[1]}
     spec.add_text(name=TEXT_NAME, data=json.dumps(meta, separators=(",", ":")))
-    _apply_dynamics_spec(spec, dynamics)
+    remember(spec, sb, sj)
     return spec
-
-
-def _apply_dynamics_spec(spec, dyn: Dynamics):
-    """Write :func:`apply_dynamics`'s per-dof armature and damping into the spec's joints."""
-    m = spec.compile()
-    apply_dynamics(m, dyn)
-    for j in spec.joints:
-        jid = j.id if hasattr(j, "id") and j.id >= 0 else mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)
-        dof = m.jnt_dofadr[jid]
-        j.armature = float(m.dof_armature[dof])
-        j.damping = [float(m.dof_damping[dof]), 0.0, 0.0]
 
 
 
