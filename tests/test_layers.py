@@ -15,7 +15,7 @@ import pytest
 PKG = Path(__file__).resolve().parents[1] / "panto_mj"
 
 # lowest first; a module may import its own layer and any layer before it
-LAYERS = ["errors", "_legacy", "model", "solve", "io", "twin", "identify", "discover", "viz", "cli"]
+LAYERS = ["errors", "_legacy", "parallel", "model", "solve", "io", "twin", "identify", "discover", "viz", "cli"]
 TOP = {"panto_mj", "panto_mj.__main__"}
 
 

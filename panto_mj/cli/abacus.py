@@ -7,6 +7,7 @@ import numpy as np
 
 from ..identify.abacus import UNITS, AbacusError, SweepError, sweep
 from ._common import UserError
+from ._executor import add_executor_args, executor_from_args
 from ..model.assembly import Stiffness
 from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
 
@@ -35,8 +36,7 @@ def add_arguments(p):
     add_stiffness_args(p)
     add_lattice_args(p)
     add_path_args(p)
-    p.add_argument("--jobs", type=int, default=None,
-                   help="worker processes (default: the number of CPUs; 1 runs in-process)")
+    add_executor_args(p)
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     p.add_argument("--out", required=True, help="PNG (or PDF/SVG) of the abacus to write")
     p.add_argument("--csv", help="CSV of all curves: param,value,lam,u_mm,R_N "
@@ -44,8 +44,6 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    if args.jobs is not None and args.jobs < 1:
-        raise UserError(f"--jobs {args.jobs}: need at least 1 worker (1 runs in-process)")
     if args.points < 1:
         raise UserError(f"--points {args.points}: need at least 1 increment")
     lat = lattice_from_args(args)
@@ -54,9 +52,10 @@ def run(args) -> int:
     except ValueError as e:  # a non-positive base value
         raise UserError(f"{e}; check --a/--b/--s") from None
     try:
-        ab = sweep(lat, args.param, args.values, base, relative=args.relative,
-                   u_max=args.u_max, points=args.points, method=args.method, jobs=args.jobs,
-                   progress=not args.quiet)
+        with executor_from_args(args) as ex:
+            ab = sweep(lat, args.param, args.values, base, relative=args.relative,
+                       u_max=args.u_max, points=args.points, method=args.method, executor=ex,
+                       progress=not args.quiet)
     except AbacusError as e:
         raise UserError(str(e)) from None
     except SweepError as e:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import copy
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,6 +30,7 @@ import numpy as np
 from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity,
                       PivotViscosity, ShearNonlinearity, all_locations)
 from ..errors import InputError
+from ..parallel.executor import Executor, LocalExecutor
 from ..model.estimates import eq16
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward
@@ -182,25 +182,14 @@ def _fit_task(task):
 
 
 def _run(tasks, jobs, progress):
-    if jobs == 1 or len(tasks) == 1:
-        out = []
-        for t in tasks:
-            out.append(_fit_task(t))
-            if progress:
-                progress(f"fitted {t[0]}")
-        return out
-    with ProcessPoolExecutor(max_workers=jobs) as ex:
-        futs = [ex.submit(_fit_task, t) for t in tasks]
-        out = []
-        for t, f in zip(tasks, futs):
-            out.append(f.result())
-            if progress:
-                progress(f"fitted {t[0]}")
-        return out
+    """The fits of ``tasks`` through ``jobs`` (an :class:`~panto_mj.parallel.Executor` or a process count)."""
+    ex = jobs if isinstance(jobs, Executor) else LocalExecutor(1 if len(tasks) == 1 else int(jobs))
+    done = (lambda i, r: progress(f"fitted {tasks[i][0]}")) if progress else None
+    return ex.map(_fit_task, tasks, on_result=done)
 
 
 # ---------------------------------------------------------------- main
-def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnosis:
+def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, executor=None) -> Diagnosis:
     """Diagnose one or more recordings of one specimen (see the module docstring).
 
     Parameters
@@ -212,6 +201,8 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
         ``progress(text)`` for long work.
     max_defects : int
         Largest number of defect locations screened.
+    executor : :class:`panto_mj.parallel.Executor`, optional
+        Where the candidate fits run (then ``jobs`` is ignored): local processes or a dask cluster.
     """
     import os
     t0 = time.perf_counter()
@@ -226,7 +217,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
         if np.isfinite(r.R_N).sum() < 10:
             raise InputError(f"{r.path or 'recording'}: fewer than 10 force samples; too few to judge a "
                              "misfit against noise")
-    jobs = jobs or os.cpu_count() or 1
+    jobs = executor if executor is not None else (jobs or os.cpu_count() or 1)
     sig = [estimate_sigma(r) for r in recs]
     recs = [_with_sigma(r, s) for r, s in zip(recs, sig)]
     say = progress or (lambda s: None)
@@ -277,7 +268,8 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
         tasks.append((c["label"], c["name"], eff, train, recs, held,
                       {k: v for k, v in alt.items() if k in ("a", "b", "s") or k in {p.name for p in eff.params}},
                       None))
-    say(f"fitting {len(top)} leading candidates from two starts each on {jobs} processes: "
+    say(f"fitting {len(top)} leading candidates from two starts each on "
+        f"{jobs.describe() if executor is not None else f'{jobs} processes'}: "
         + ", ".join(c["label"] for c in top))
     results = _run(tasks, jobs, say)
     best_of = {}

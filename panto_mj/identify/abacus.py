@@ -9,8 +9,9 @@ chart the paper reads how a (N/mm), b and s (N·mm) each shape R(λ).
 Units: a in N/mm, b and s in N·mm, grip travel u in mm, reaction R in N
 (positive in tension), λ = u / u_max dimensionless.
 
-The solves are independent, so :func:`sweep` runs them over processes
-(``jobs`` workers; ``jobs=1`` runs in-process).  Each worker rebuilds the
+The solves are independent, so :func:`sweep` runs them through an executor
+of :mod:`panto_mj.parallel` (``jobs`` local processes, ``jobs=1`` in-process,
+or a dask cluster).  Each worker rebuilds the
 lattice and model from plain numbers, so serial and parallel runs execute the
 same arithmetic and give identical results.
 """
@@ -21,12 +22,12 @@ import math
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..model.lattice import Lattice
+from ..parallel.executor import LocalExecutor
 from ..model.assembly import Stiffness, build_model
 from ..solve.reference import solve_path
 
@@ -197,6 +198,11 @@ def sweep_values(param, values, base=Stiffness(), relative=False) -> list:
 
 
 # ------------------------------------------------------------------ solving
+def _solve_task(args):
+    """Executor task: :func:`_solve` of one argument tuple."""
+    return _solve(*args)
+
+
 def _solve(spec, abs_, u_max, points, method):
     """Worker: one path; plain arguments in, plain arrays out (picklable)."""
     t0 = time.perf_counter()
@@ -226,7 +232,7 @@ class _Progress:
 
 def sweep(lattice: Lattice, param="all", values=(1, 3, 10, 30, 100), base=Stiffness(), *,
           relative=False, u_max=12.0, points=20, method="riks", jobs=None, progress=None,
-          raise_on_failure=True) -> Abacus:
+          raise_on_failure=True, executor=None) -> Abacus:
     """Solve the R(λ) curve for every swept stiffness value.
 
     Parameters
@@ -239,6 +245,8 @@ def sweep(lattice: Lattice, param="all", values=(1, 3, 10, 30, 100), base=Stiffn
     points : int -- increments from λ = 0 to 1.
     method : 'riks' (arc length) or 'newton' (displacement control).
     jobs : int or None -- worker processes (None: ``os.cpu_count()``; 1: in-process).
+    executor : :class:`panto_mj.parallel.Executor`, optional -- where the solves run (then
+        ``jobs`` is ignored), e.g. ``get_executor("tcp://HOST:8786")``; same curves on every executor.
     progress : None, True or callable(Curve) -- True prints progress lines on stderr.
     raise_on_failure : bool -- raise :class:`SweepError` naming every value whose
         solve did not converge (otherwise the failed curves are returned with ``ok`` False).
@@ -251,11 +259,12 @@ def sweep(lattice: Lattice, param="all", values=(1, 3, 10, 30, 100), base=Stiffn
         raise AbacusError(f"method = {method!r}: use 'riks' or 'newton'")
     base = base if isinstance(base, Stiffness) else Stiffness(*base)
     tasks = sweep_values(param, values, base, relative)
-    if jobs is None:
-        jobs = os.cpu_count() or 1
-    if not (isinstance(jobs, (int, np.integer)) and jobs >= 1):
-        raise AbacusError(f"jobs = {jobs!r}: need an integer ≥ 1 (1 runs in-process)")
-    jobs = min(int(jobs), len(tasks))
+    if executor is None:
+        if jobs is None:
+            jobs = os.cpu_count() or 1
+        if not (isinstance(jobs, (int, np.integer)) and jobs >= 1):
+            raise AbacusError(f"jobs = {jobs!r}: need an integer ≥ 1 (1 runs in-process)")
+        executor = LocalExecutor(min(int(jobs), max(len(tasks), 1)))
     if progress is True:
         progress = _Progress(len(tasks))
     spec = lattice.spec()
@@ -270,14 +279,7 @@ def sweep(lattice: Lattice, param="all", values=(1, 3, 10, 30, 100), base=Stiffn
         if progress:
             progress(curves[i])
 
-    if jobs == 1:
-        for i, a in enumerate(args):
-            finish(i, _solve(*a))
-    else:
-        with ProcessPoolExecutor(max_workers=jobs) as ex:
-            futs = {ex.submit(_solve, *a): i for i, a in enumerate(args)}
-            for f in as_completed(futs):
-                finish(futs[f], f.result())
+    executor.map(_solve_task, args, on_result=finish)
     ab = Abacus(lattice, base, curves, float(u_max), int(points), method, time.perf_counter() - t0)
     failed = [c for c in curves if not c.ok]
     if failed and raise_on_failure:
