@@ -20,6 +20,12 @@ def add_arguments(p):
     p.add_argument("--write-model", help="MJCF of the improved model")
     p.add_argument("--jobs", type=int, default=None, help="processes for the candidate fits (default: CPUs)")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--each", action="store_true",
+                   help="diagnose every recording on its own (--out is then a folder: NAME.json per "
+                        "recording and summary.csv; --jobs recordings at a time, --plots PLOTS/NAME/)")
+    p.add_argument("--scheduler", default=None, metavar="tcp://HOST:8786",
+                   help="with --each: run the diagnoses on a dask.distributed cluster (default: "
+                        "$DASK_SCHEDULER_ADDRESS if set, else local processes)")
 
 
 def write_outputs(diag, plots=None, write_model=None):
@@ -43,6 +49,9 @@ def write_outputs(diag, plots=None, write_model=None):
 
 
 def run(args) -> int:
+    if args.each:
+        from ._diagnose_each import run_each
+        return run_each(args)
     recs = [read_recording(r) for r in args.recordings]
     progress = None if args.quiet else (lambda t: print("  " + t, file=sys.stderr, flush=True))
     diag = diagnose(recs, jobs=args.jobs, progress=progress)
