@@ -100,3 +100,17 @@ def test_written_file_compiles_to_the_spec_model_bit_for_bit(case, tmp_path, mon
     for k in ref:
         assert np.array_equal(ref[k], hit[k]), k
     assert len(list((tmp_path / "cache").glob("*.mjb"))) == 1
+
+
+@pytest.mark.parametrize("tau_s", [3e-5, 1e-4])
+def test_simulator_constants_are_current_with_or_without_a_recompute(tau_s):
+    """The Simulator skips mj_setConst when its dynamics are the twin's own: the constants must then be
+    exactly what a recompute gives (and are recomputed when the armature changes)."""
+    import copy
+
+    from panto_mj.twin.quasistatic import SimOptions, Simulator
+    sim = Simulator(mjcf.generate(paper_specimen(), 6.5, 2.0, 2.2), SimOptions(tau_s=tau_s))
+    m2 = copy.deepcopy(sim.m)
+    mujoco.mj_setConst(m2, mujoco.MjData(m2))
+    a, b = arrays(sim.m), arrays(m2)
+    assert all(np.array_equal(a[k], b[k]) for k in a), [k for k in a if not np.array_equal(a[k], b[k])]

@@ -84,9 +84,14 @@ class Simulator:
                        tw.grip_dof, tw.grip_act, tw.elements, tw.connects, tw.path)
         self._stiff = dof_stiffness(m, parts=True)
         self.tau = None
+        arm0 = m.dof_armature.copy()
         self.set_tau(o.tau_s, setconst=False)
         self.d = mujoco.MjData(m)
-        mujoco.mj_setConst(m, self.d)
+        if not np.array_equal(arm0, m.dof_armature):
+            # the constants (invweights, M0) depend on the armature only here; a twin generated with
+            # these dynamics (the default) already carries them, and mj_setConst costs O(nbody·nv)
+            # (seconds at 60x10): recompute only when the armature changed
+            mujoco.mj_setConst(m, self.d)
         self.u_max = float(o.u_max_mm if o.u_max_mm is not None else tw.meta["u_max_mm"])
         self.kp = float(m.actuator_gainprm[tw.grip_act, 0])
         C = self.C = np.asarray(tw.connects, int)
