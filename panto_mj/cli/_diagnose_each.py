@@ -19,8 +19,7 @@ SUMMARY = ["recording", "status", "verdict", "effect", "base_chi2_dof", "improve
 def diagnose_one(item) -> dict:
     """Executor task: diagnose one recording (candidate fits in this worker, one process)."""
     from ..discover.diagnose import diagnose
-    from .diagnose import write_outputs
-    rec, plots = item
+    rec, plots, write_outputs = item
     t0 = time.perf_counter()
     try:
         diag = diagnose([rec], jobs=1)
@@ -51,7 +50,8 @@ def _row(path, res, out_json):
             "seconds": res["seconds"], "report": str(out_json), "error": ""}
 
 
-def run_each(args) -> int:
+def run_each(args, write_outputs) -> int:
+    """``write_outputs``: :func:`panto_mj.cli.diagnose.write_outputs` (plots of one diagnosis)."""
     out = Path(args.out)
     if out.suffix.lower() == ".json":
         raise UserError(f"--out {args.out}: with --each, --out is a folder (one report per recording "
@@ -65,7 +65,7 @@ def run_each(args) -> int:
         raise UserError(f"--each: several recordings are named {', '.join(dup)}; their reports would collide")
     recs = [read_recording(p) for p in paths]          # bad files are refused before any work starts
     out.mkdir(parents=True, exist_ok=True)
-    items = [(r, str(Path(args.plots) / s) if args.plots else None) for r, s in zip(recs, stems)]
+    items = [(r, str(Path(args.plots) / s) if args.plots else None, write_outputs) for r, s in zip(recs, stems)]
     try:
         ex = get_executor(args.scheduler, args.jobs)
     except ExecutorError as e:

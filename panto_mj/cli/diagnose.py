@@ -51,7 +51,7 @@ def write_outputs(diag, plots=None, write_model=None):
 def run(args) -> int:
     if args.each:
         from ._diagnose_each import run_each
-        return run_each(args)
+        return run_each(args, write_outputs)
     recs = [read_recording(r) for r in args.recordings]
     progress = None if args.quiet else (lambda t: print("  " + t, file=sys.stderr, flush=True))
     diag = diagnose(recs, jobs=args.jobs, progress=progress)
