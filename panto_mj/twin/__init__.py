@@ -6,7 +6,10 @@ energy N·mm, angles rad.  Modules: ``options`` (errors, visual and dynamics
 options, sizes), ``plan`` (kinematic trees), ``springs`` (Eqs. 1–3 as joint
 stiffness and fixed tendons), ``effects`` (MJCF form of the effects
 library), ``spec`` (the MjSpec), ``files`` (MJCF at full precision, scene),
-``read`` (a twin read back), ``quasistatic``, ``calibrate``.
+``read`` (a twin read back), ``quasistatic``, ``calibrate``; ``joint_dynamics``
+(armature and damping from the plan), ``registry`` (the elements a spec was
+built with), ``cache`` (compiled ``.mjb`` of large MJCF files), ``batch``
+(many stiffness sets through ``mujoco.rollout``).
 
 The names of the former ``panto_mj.mjcf`` module are re-exported here.
 """
