@@ -97,8 +97,11 @@ class _Run:
             raise RuptureError("the model has no rupture criteria: bind PivotRupture/FiberRupture with "
                                "panto_mj.model.rupture.with_rupture(model, ...) first")
         self.opts, self.ropts, self.progress = opts, ropts, progress
-        self.M = model
-        self.broken = {"pivot": [], "link": []}
+        lat = model.lattice
+        br = model.meta.get("broken", {"pivots": [], "links": []})      # a model broken beforehand
+        self.broken = {"pivot": [int(np.searchsorted(lat.pivots, c)) for c in br["pivots"]],
+                       "link": [int(l) for l in br["links"]]}
+        self.M, _ = anchor_free_fragments(model, model.X0)
         self.rows = []          # (lam, model, q, iterations, residual, tag)
         self.events = []
 
