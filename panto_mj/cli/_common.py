@@ -63,3 +63,44 @@ def dump_json(obj, path=None):
     else:
         with open(path, "w") as fh:
             fh.write(text + "\n")
+
+
+def add_rupture_args(p):
+    """Rupture options (panto_mj.model.rupture): criterion, threshold, distribution, seed, tolerance."""
+    g = p.add_argument_group("rupture (pivots and fibers that break; off unless a criterion is given; "
+                             "the path is then displacement-controlled, breaks located in u)")
+    g.add_argument("--pivot-rupture", choices=["angle", "torque"], default=None,
+                   help="pivots break at a shear angle |ψ| (rad) or shear torque (N·mm)")
+    g.add_argument("--pivot-threshold", type=float, default=None,
+                   help="pivot break value (or Weibull scale): rad for angle, N·mm for torque")
+    g.add_argument("--fiber-rupture", choices=["strain", "force"], default=None,
+                   help="links break in tension at an axial strain (–) or axial force (N)")
+    g.add_argument("--fiber-threshold", type=float, default=None,
+                   help="link break value (or Weibull scale): – for strain, N for force")
+    g.add_argument("--distribution", choices=["uniform", "weibull"], default="uniform",
+                   help="same threshold everywhere (default) or a Weibull draw per element")
+    g.add_argument("--weibull-modulus", type=float, default=10.0,
+                   help="Weibull modulus m, – (default 10; larger is less scatter)")
+    g.add_argument("--seed", type=int, default=0,
+                   help="seed of the Weibull draw of the pivots; the fibers use seed + 1 (default 0)")
+    g.add_argument("--event-tol", type=float, default=1e-3,
+                   help="location tolerance of a break in u, mm (default 1e-3)")
+
+
+def rupture_criteria_from_args(args) -> list:
+    """The PivotRupture/FiberRupture criteria the rupture options ask for (empty: no rupture)."""
+    from ..model.rupture import FiberRupture, PivotRupture
+    out = []
+    for k, (which, cls) in enumerate((("pivot", PivotRupture), ("fiber", FiberRupture))):
+        crit, thr = getattr(args, f"{which}_rupture"), getattr(args, f"{which}_threshold")
+        if crit is None and thr is not None:
+            raise UserError(f"--{which}-threshold {thr:g} needs --{which}-rupture (the criterion it belongs to)")
+        if crit is None:
+            continue
+        if thr is None:
+            raise UserError(f"--{which}-rupture {crit} needs --{which}-threshold (the break value)")
+        out.append(cls(crit, threshold=thr, distribution=args.distribution, modulus=args.weibull_modulus,
+                       seed=args.seed + k))
+    if not out and args.distribution != "uniform":
+        raise UserError("--distribution weibull needs --pivot-rupture or --fiber-rupture")
+    return out

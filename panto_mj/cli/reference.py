@@ -1,10 +1,11 @@
-"""``panto-mj reference``: the equilibrium path of the Piola–Hencky model."""
+"""``panto-mj reference``: the equilibrium path of the Piola–Hencky model (through rupture if asked)."""
 from __future__ import annotations
 
 from ._common import UserError
 from ..model.assembly import build_model
 from ..solve.reference import solve_path
-from ._common import add_lattice_args, add_path_args, add_stiffness_args, lattice_from_args, print_table
+from ._common import (add_lattice_args, add_path_args, add_rupture_args, add_stiffness_args, lattice_from_args,
+                      print_table, rupture_criteria_from_args)
 
 NAME = "reference"
 HELP = "solve the reference Piola-Hencky model along the bias-extension path (Riks or Newton)"
@@ -15,10 +16,12 @@ def add_arguments(p):
     add_stiffness_args(p)
     add_lattice_args(p)
     add_path_args(p)
+    add_rupture_args(p)
     p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
                    help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
-    p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm)")
-    p.add_argument("--plot", help="PNG of R-λ and the energy split")
+    p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm); with "
+                                                "rupture also NAME.events.csv and NAME.events.json")
+    p.add_argument("--plot", help="PNG of R-λ and the energy split (with rupture: the sawtooth R-u, events marked)")
 
 
 def run(args) -> int:
@@ -26,6 +29,10 @@ def run(args) -> int:
         raise UserError(f"--points {args.points}: need at least 1 increment")
     lat = lattice_from_args(args)
     model = build_model(lat, (args.a, args.b, args.s), u_max=args.u_max, bending=args.bending)
+    criteria = rupture_criteria_from_args(args)
+    if criteria:
+        from ._rupture import run_reference
+        return run_reference(args, lat, model, criteria)
     res = solve_path(model, args.points, args.method)
     res.write_csv(args.out)
     show = sorted(set([0, len(res.lam) - 1] + list(range(0, len(res.lam), max(1, len(res.lam) // 5)))))

@@ -1,0 +1,53 @@
+"""The rupture half of ``panto-mj reference``: the event-driven path, its events beside the curve."""
+from __future__ import annotations
+
+from ..model.rupture import with_rupture
+from ..solve.rupture_events import events_path, write_events_csv, write_events_json
+from ..solve.rupture_path import RuptureOptions, solve_rupture_path
+from ._common import UserError, print_table
+
+
+def event_rows(events):
+    return [(ev.index, ev.u_mm, ev.R_before_N, ev.R_after_N, ev.energy_released_Nmm,
+             "; ".join(f"pivot {e['node']}" if e["kind"] == "pivot" else
+                       f"link {e['link_in_segment']} of {e['segment'][0]}-{e['segment'][1]}" for e in ev.elements))
+            for ev in events]
+
+
+def print_events(events, file=None):
+    if not events:
+        print("no element reached its threshold", file=file)
+        return
+    print_table(["event", "u (mm)", "R before (N)", "R after (N)", "released (N·mm)", "broken"], event_rows(events),
+                ["{}", "{:.4f}", "{:.6g}", "{:.6g}", "{:.4g}", "{}"], file=file)
+
+
+def write_events(events, curve, meta):
+    out = [events_path(curve, "csv"), events_path(curve, "json")]
+    write_events_csv(events, out[0])
+    write_events_json(events, out[1], meta)
+    return out
+
+
+def run_reference(args, lat, model, criteria) -> int:
+    model = with_rupture(model, *criteria)
+    ropts = RuptureOptions(tol_mm=args.event_tol)
+    res = solve_rupture_path(model, args.points, options=ropts)
+    res.write_csv(args.out)
+    labels = [c.label for c in model.meta["rupture"]]
+    print(f"{lat.describe()}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm; "
+          f"{'; '.join(labels)}\nNewton through rupture: {res.status.value} — {res.message}")
+    print_events(res.events)
+    print(f"wrote {args.out}")
+    meta = {"specimen": lat.spec(), "criteria": labels, "tol_mm": args.event_tol,
+            "status": res.status.value, "message": res.message}
+    for p in write_events(res.events, args.out, meta):
+        print(f"wrote {p}")
+    if args.plot:
+        from ..viz.plots import save
+        from ..viz.sawtooth import sawtooth
+        save(sawtooth([("reference", res)], res.events, title=lat.describe().split(":")[0]), args.plot)
+        print(f"wrote {args.plot}")
+    if not res.ok:
+        raise UserError(f"the path stopped early: {res.message} (the CSV holds the converged points)")
+    return 0

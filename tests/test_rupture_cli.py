@@ -1,0 +1,48 @@
+"""`panto-mj reference` with rupture options: the curve, the events beside it, the sawtooth plot, errors."""
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from panto_mj.cli.main import main
+
+RUPTURE = ["--u-max", "40", "--points", "40", "--pivot-rupture", "angle", "--pivot-threshold", "0.55",
+           "--fiber-rupture", "strain", "--fiber-threshold", "0.12", "--distribution", "weibull",
+           "--weibull-modulus", "6", "--seed", "1"]
+
+
+def test_reference_with_rupture_writes_curve_events_and_plot(tmp_path, capsys):
+    out = tmp_path / "curve.csv"
+    assert main(["reference", *RUPTURE, "--out", str(out), "--plot", str(tmp_path / "saw.png")]) == 0
+    text = capsys.readouterr().out
+    assert "event" in text and "separated" in text
+    rows = list(csv.DictReader(open(out)))
+    ev = json.load(open(tmp_path / "curve.events.json"))
+    assert ev["events"] and ev["specimen"]["nx"] == 6
+    lines = list(csv.DictReader(open(tmp_path / "curve.events.csv")))
+    assert len(lines) == sum(len(e["elements"]) for e in ev["events"])
+    # the curve holds the drop: two rows at each event's u, R before then after
+    u = np.array([float(r["u_mm"]) for r in rows])
+    R = np.array([float(r["R_N"]) for r in rows])
+    for e in ev["events"]:
+        k = int(np.flatnonzero(np.isclose(u, e["u_mm"], rtol=0, atol=1e-6))[0])
+        assert R[k] == pytest.approx(e["R_before_N"]) and R[k + 1] == pytest.approx(e["R_after_N"])
+    assert (tmp_path / "saw.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--pivot-rupture", "angle"], "needs --pivot-threshold"),
+    (["--fiber-threshold", "0.1"], "needs --fiber-rupture"),
+    (["--pivot-rupture", "angle", "--pivot-threshold", "-1"], "scale > 0"),
+    (["--distribution", "weibull"], "needs --pivot-rupture or --fiber-rupture"),
+    (["--pivot-rupture", "angle", "--pivot-threshold", "0.3", "--event-tol", "0"], "tol_mm"),
+    (["--fiber-rupture", "force", "--fiber-threshold", "1", "--distribution", "weibull",
+      "--weibull-modulus", "-2"], "modulus"),
+])
+def test_bad_rupture_options_exit_2_with_one_line(tmp_path, capsys, args, words):
+    assert main(["reference", *args, "--out", str(tmp_path / "c.csv")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and len(err.splitlines()) == 1
