@@ -51,3 +51,43 @@ def run_reference(args, lat, model, criteria) -> int:
     if not res.ok:
         raise UserError(f"the path stopped early: {res.message} (the CSV holds the converged points)")
     return 0
+
+
+def run_simulate(args, criteria) -> int:
+    """``panto-mj simulate`` through rupture: the twin's model, its criteria, the MuJoCo run."""
+    from pathlib import Path
+
+    from ..io.recording import write_recording
+    from ..twin.calibrate import twin_to_model
+    from ..twin.results import SimOptions
+    from ..twin.rupture import simulate_rupture
+    model, _ = twin_to_model(args.model)
+    if args.u_max is not None:
+        model = model.replace(u_max=float(args.u_max))
+    model = with_rupture(model, *criteria)
+    opts = SimOptions(points=args.points, u_max_mm=args.u_max, tol_N=args.tol, max_steps=args.max_steps,
+                      predictor=args.predictor, tau_s=args.tau)
+    log = (lambda line: print(line, file=__import__("sys").stderr)) if args.progress else None
+    res = simulate_rupture(model, opts, tol_mm=args.event_tol, progress=log)
+    stem = Path(args.out)
+    if stem.suffix in (".csv", ".json"):
+        stem = stem.with_suffix("")
+    rec = res.to_recording(f"MuJoCo quasi-static simulation of {Path(args.model).name} through rupture "
+                           f"(panto_mj simulate)")
+    paths = list(write_recording(rec, stem))
+    labels = [c.label for c in model.meta["rupture"]]
+    print(f"{model.lattice.describe()}\n{'; '.join(labels)}\nMuJoCo through rupture: {res.status.value} — "
+          f"{res.message}; {res.steps} steps, {res.wall_s:.3f} s")
+    print_events(res.events)
+    meta = {"specimen": model.lattice.spec(), "criteria": labels, "tol_mm": args.event_tol,
+            "status": res.status.value, "message": res.message, "solver": "mujoco"}
+    paths += write_events(res.events, f"{stem}.csv", meta)
+    if args.plot:
+        from ..viz.plots import save
+        from ..viz.sawtooth import sawtooth
+        save(sawtooth([("MuJoCo", res)], res.events), args.plot)
+        paths.append(args.plot)
+    print("wrote " + ", ".join(str(x) for x in paths))
+    if not res.ok:
+        raise UserError(f"the run stopped early: {res.message}")
+    return 0

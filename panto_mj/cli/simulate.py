@@ -5,7 +5,7 @@ from pathlib import Path
 
 from ._common import UserError
 from ..io.recording import write_recording
-from ._common import print_table
+from ._common import add_rupture_args, print_table, rupture_criteria_from_args
 
 # defaults of panto_mj.quasistatic.SimOptions (not imported here: it loads MuJoCo)
 TOL_N, MAX_STEPS, TAU_S = 1e-6, 500, 3e-5
@@ -37,7 +37,10 @@ def add_arguments(p):
     p.add_argument("--progress", dest="progress", action="store_true", default=None,
                    help="progress bar on stderr (default: on for models with > 2000 dofs)")
     p.add_argument("--quiet", dest="progress", action="store_false", help="no progress bar")
-    p.add_argument("--out", required=True, help="recording to write: NAME gives NAME.csv and NAME.json")
+    p.add_argument("--out", required=True, help="recording to write: NAME gives NAME.csv and NAME.json "
+                                                "(with rupture also NAME.events.csv, NAME.events.json)")
+    p.add_argument("--plot", help="PNG of the sawtooth R-u with the events marked (rupture runs)")
+    add_rupture_args(p)
 
 
 def run(args) -> int:
@@ -49,6 +52,10 @@ def run(args) -> int:
         raise UserError(f"--tol {args.tol}: the settling tolerance must be > 0 N")
     if args.u_max is not None and args.u_max == 0:
         raise UserError("--u-max 0: the grip must travel (mm)")
+    criteria = rupture_criteria_from_args(args)
+    if criteria:
+        from ._rupture import run_simulate
+        return run_simulate(args, criteria)
     tw = read_twin(args.model)
     progress = args.progress if args.progress is not None else tw.m.nv > 2000
     opts = SimOptions(points=args.points, u_max_mm=args.u_max, tol_N=args.tol, max_steps=args.max_steps,

@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..model.rupture import RuptureError, anchor_free_fragments, bound_criteria, break_elements, extend_positions
+from ..model.rupture import (RuptureError, anchor_free_fragments, bound_criteria, break_elements, carries_load,
+                             extend_positions)
 from .reference import PathResult
 from .relax import descend, equilibrium
 from .rupture_events import RuptureEvent
@@ -218,33 +219,8 @@ class _Run:
         return lam, q
 
     def separated(self, q, lam):
-        from ..model.rupture.anchor import free_fragments
-        ev = self.M.evaluate(q, lam, hessian=False)
-        if abs(ev.R) > 1e-9:
-            return False
-        lat = self.M.lattice
-        right = set(lat.right_grip.tolist())
-        # no element path from a right-grip point to a left-grip point: the right grip's component
-        # holds no left-grip point
-        import scipy.sparse as sp
-        from scipy.sparse.csgraph import connected_components
-        from ..model.rupture.anchor import _points_of
-        rows, cols = [], []
-        for f in self.M.families:
-            if f.kind == "r":
-                continue
-            k = getattr(f, "k", None)
-            live = np.ones(len(f.coords), bool) if k is None else (np.asarray(k) != 0)
-            P = _points_of(f)[live]
-            if P.size:
-                rows.append(np.repeat(P[:, :1], P.shape[1], 1).ravel())
-                cols.append(P.ravel())
-        n = len(self.M.X0)
-        G = sp.coo_matrix((np.ones(sum(len(r) for r in rows)), (np.concatenate(rows), np.concatenate(cols))),
-                          shape=(n, n))
-        _, lab = connected_components(G, directed=False)
-        del free_fragments
-        return not (set(lab[list(right)].tolist()) & set(lab[lat.left_grip].tolist()))
+        """No load path is left from grip to grip (and R is zero)."""
+        return abs(self.M.evaluate(q, lam, hessian=False).R) <= 1e-9 and not carries_load(self.M)
 
 
 class _Stop(Exception):

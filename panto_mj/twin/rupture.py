@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from ..model.rupture import RuptureError, bound_criteria, break_elements, extend_positions
+from ..model.rupture import RuptureError, bound_criteria, break_elements, carries_load, extend_positions
 from ..model.rupture.criteria import axial_family
 from ..solve.rupture_events import RuptureEvent, describe
 from .options import dof_stiffness
@@ -86,6 +86,16 @@ class RuptureSimResult:
     steps: int
     wall_s: float
     lam: np.ndarray = field(default=None)
+    xy: np.ndarray = field(default=None, repr=False)   # (n, n_main, 2) main nodes as a camera sees them, mm
+    lattice: object = field(default=None, repr=False)
+
+    def to_recording(self, description: str = ""):
+        """A recording (shared/recording-format.md) of the sawtooth: each event's u appears twice
+        (before and after the drop, a hold), with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
+        from ..io.recording import make_recording
+        return make_recording(self.lattice, self.u_mm, self.R, xy=self.xy,
+                              description=description or "MuJoCo quasi-static simulation through rupture",
+                              extra_columns={"Ea_Nmm": self.Ea, "Eb_Nmm": self.Eb, "Es_Nmm": self.Es})
 
     @property
     def ok(self) -> bool:
@@ -184,31 +194,35 @@ class _Run:
                                          for ci, r in enumerate(rs) if len(r)), default=(-np.inf, -1, -1)))
 
     # ------------------------------------------------------------ settling
+    CHUNK = 50        # steps between progress checks
+    PROGRESS = 0.5    # a chunk must at least halve the residual, or τ grows tenfold
+
     def settle(self, u, R_guess=None, max_steps=None, start=None):
-        """Settle at u (mm) from the current state; on a stall or blow-up retry from it with τ ten
-        times larger (up to tau_max_s), and when heavy damping only crawls (max_steps) with τ ten
-        times smaller (down to tau_s): soft modes left by a break settle slowly when overdamped."""
+        """Settle at u (mm) from the current state, in chunks of ``CHUNK`` steps.
+
+        A chunk that does not halve the residual (or blows up) restarts from the start state
+        with τ ten times larger, up to ``tau_max_s`` (where stepping goes on to ``max_steps``);
+        after a point that settles in ≤ relax_steps steps τ is divided by ten, and after each
+        event it is reset to ``tau_s``: soft modes left by a break settle slowly, and more
+        slowly the heavier the damping.
+        """
         sim, o = self.sim, self.o
         start = start or sim.save()
         max_steps = max_steps or o.max_steps
-        lo, hi = o.tau_s * (1 - 1e-9), o.tau_max_s * (1 + 1e-9)
-        used, outcome, res, went_down, first = 0, None, np.inf, False, True
-        while True:
-            if not first:
-                sim.restore(start)
-                R_guess = None
-            first = False
-            heaviest = sim.tau * 10 > hi
-            n, res, outcome = sim.settle(u, R_guess, max_steps, stall=not heaviest and not went_down)
+        used, outcome, res, prev = 0, None, np.inf, np.inf
+        while used < max_steps:
+            n, res, outcome = sim.settle(u, R_guess, min(self.CHUNK, max_steps - used), stall=False)
             used += n
+            R_guess = None
             if outcome == "settled":
                 break
-            if outcome == "max_steps" and sim.tau / 10 >= lo:      # crawling: lighter damping
-                went_down = True
-                sim.set_tau(sim.tau / 10)
-            elif outcome in ("stalled", "unstable") and not heaviest and not went_down:
-                sim.set_tau(sim.tau * 10)                          # stalled or unstable: heavier
-            else:
+            stuck = outcome == "unstable" or res > self.PROGRESS * prev
+            prev = res
+            if stuck and sim.tau * 10 <= o.tau_max_s * (1 + 1e-9):
+                sim.set_tau(sim.tau * 10)
+                sim.restore(start)
+                prev = np.inf
+            elif outcome == "unstable":
                 break
         self.steps += used
         if outcome == "settled" and used <= o.relax_steps and sim.tau > o.tau_s * (1 + 1e-9):
@@ -239,7 +253,8 @@ class _Run:
         from .results import element_energies
         sim = self.sim
         split = element_energies(self.tw, sim.d)
-        self.rows.append((u, sim.reaction(), split.get("a", 0.0), split.get("b", 0.0), split.get("s", 0.0), tag))
+        xy = self.tw.positions(sim.d)[: self.intact.lattice.n_main]   # a broken pivot: midway between layers
+        self.rows.append((u, sim.reaction(), split.get("a", 0.0), split.get("b", 0.0), split.get("s", 0.0), tag, xy))
 
     def energy(self):
         from .results import element_energies
@@ -318,7 +333,7 @@ class _Run:
 
 
 def simulate_rupture(model, options: SimOptions = SimOptions(), tol_mm: float = 1e-3, drop_steps: int = 20_000,
-                     progress=None) -> RuptureSimResult:
+                     progress=None, stop_when_separated: bool = True) -> RuptureSimResult:
     """Quasi-static MuJoCo run of ``model`` (rupture criteria bound) through every break.
 
     Parameters
@@ -334,6 +349,8 @@ def simulate_rupture(model, options: SimOptions = SimOptions(), tol_mm: float = 
         MuJoCo steps allowed to settle after each break.
     progress : callable, optional
         Called with one line per event.
+    stop_when_separated : bool
+        End the run once no chain of elements joins the grips (R is then zero), as the reference.
     """
     if not (np.isfinite(tol_mm) and tol_mm > 0):
         raise RuptureError(f"tol_mm = {tol_mm!r}: the event location tolerance must be a finite length > 0 mm")
@@ -357,10 +374,14 @@ def simulate_rupture(model, options: SimOptions = SimOptions(), tol_mm: float = 
                     continue
                 state, u_prev = run.event(state, u_prev, new, u)
                 prev = None
+                if stop_when_separated and not carries_load(run.M):
+                    raise _Stop(SimStatus.SETTLED, f"the sheet is separated after event {len(run.events)} "
+                                                   f"(u = {u_prev:.6g} mm): no load path remains")
     except _Stop as stop:
         status, message = stop.status, stop.message
     rows = run.rows
     message = message or f"all points settled, {len(run.events)} events"
     arr = lambda k: np.array([r[k] for r in rows])
     return RuptureSimResult(arr(0), arr(1), arr(2), arr(3), arr(4), [r[5] for r in rows], run.events, status,
-                            message, run.steps, time.perf_counter() - t0, lam=arr(0) / sim.u_max)
+                            message, run.steps, time.perf_counter() - t0, lam=arr(0) / sim.u_max,
+                            xy=np.array([r[6] for r in rows]), lattice=model.lattice)

@@ -19,7 +19,7 @@ from scipy.sparse.csgraph import connected_components
 
 from ..terms import _coords
 
-__all__ = ["Anchor", "free_fragments", "anchor_free_fragments", "REG_FACTOR"]
+__all__ = ["Anchor", "free_fragments", "anchor_free_fragments", "carries_load", "REG_FACTOR"]
 
 REG_FACTOR = 1e-9   # anchor stiffness / largest axial stiffness
 
@@ -71,12 +71,8 @@ def _points_of(f):
     return c[:, ::2] // 2
 
 
-def free_fragments(model) -> list:
-    """Point sets (arrays) of the pieces with no element path to a prescribed point.
-
-    Elements count when their stiffness ``k`` is not all zero (broken
-    elements have k = 0); anchors (kind 'r') never count.
-    """
+def _components(model):
+    """Component label of every point under the live elements (k not all zero; anchors excluded)."""
     n = len(model.X0)
     rows, cols = [], []
     for f in model.families:
@@ -91,7 +87,24 @@ def free_fragments(model) -> list:
     r = np.concatenate(rows) if rows else np.zeros(0, int)
     c = np.concatenate(cols) if cols else np.zeros(0, int)
     G = sp.coo_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
-    ncomp, lab = connected_components(G, directed=False)
+    return connected_components(G, directed=False)
+
+
+def carries_load(model) -> bool:
+    """True while some chain of live elements joins the left grip to the right grip."""
+    _, lab = _components(model)
+    lat = model.lattice
+    return bool(set(lab[lat.left_grip].tolist()) & set(lab[lat.right_grip].tolist()))
+
+
+def free_fragments(model) -> list:
+    """Point sets (arrays) of the pieces with no element path to a prescribed point.
+
+    Elements count when their stiffness ``k`` is not all zero (broken
+    elements have k = 0); anchors (kind 'r') never count.
+    """
+    n = len(model.X0)
+    ncomp, lab = _components(model)
     fixed = (model.dof.reshape(-1, 2) < 0).all(axis=1)
     held = np.zeros(ncomp, bool)
     held[lab[fixed]] = True
