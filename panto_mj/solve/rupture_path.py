@@ -6,11 +6,13 @@ Eq. 7, from the tangent predictor) on the model with rupture criteria bound
 intact element's criterion ratio (value / threshold) is checked; when some
 ratio reaches 1 inside an increment [λ_a, λ_b]:
 
-1. **locate** — bisection in u on the bracket (each trial solved from the
-   lower end) until its width is ≤ ``tol_mm``; then one secant step on the
-   margin ratio − 1 of the element that crossed, inside the last bracket.
-   The located u has error O(tol²) for a smooth criterion (bisection alone
-   would give O(tol)); ``tests/test_rupture_path.py`` fits the rate;
+1. **locate** — the bracket in u is shrunk to width ≤ ``tol_mm`` (secant
+   estimates of the crossing, probed at ±tol/2, with bisection as the
+   safeguard: :mod:`panto_mj.solve.rupture_locate`; each trial solved from
+   the lower end), then one secant step on the margin ratio − 1 of the
+   element that crossed, inside the last bracket.  The located u has error
+   O(tol²) for a smooth criterion (bisection alone would give O(tol));
+   ``tests/test_rupture_path.py`` fits the rate;
 2. **break** — the element is broken (:func:`~panto_mj.model.rupture.break_elements`)
    and the state re-solved at the *same* u (the force drop) by energy
    descent (:func:`~panto_mj.solve.relax.descend`), which cannot stop at a
@@ -42,6 +44,7 @@ from ..model.rupture import (RuptureError, anchor_free_fragments, bound_criteria
 from .reference import PathResult
 from .relax import descend, equilibrium
 from .rupture_events import RuptureEvent
+from .rupture_locate import Probe, secant_point, shrink, worst
 from .solvers import NewtonOptions, Status, factorize
 
 __all__ = ["RuptureOptions", "RupturePath", "solve_rupture_path"]
@@ -116,15 +119,7 @@ class _Run:
             out.append(r)
         return out
 
-    @staticmethod
-    def worst(rs):
-        best = (-np.inf, -1, -1)
-        for ci, r in enumerate(rs):
-            if len(r):
-                e = int(np.argmax(r))
-                if r[e] > best[0]:
-                    best = (float(r[e]), ci, e)
-        return best
+    worst = staticmethod(worst)
 
     def solve_at(self, q, lam, lam_new):
         """Equilibrium at lam_new from the converged state (q, lam): tangent predictor, Newton, descent."""
@@ -160,28 +155,29 @@ class _Run:
         return M.displacements(X)
 
     # ------------------------------------------------------------ one event
+    def probe(self, lo, lam):
+        """Solve at λ from the probe lo (its state: q at lo.u/u_max)."""
+        u_max = self.M.u_max
+        r = self.solve_at(lo.state, lo.u / u_max, lam)
+        if r.status is not Status.CONVERGED:
+            raise _Stop(r.status, f"no equilibrium at λ = {lam:.8g} while locating an event")
+        return Probe(lam * u_max, r.u, self.ratios(self.M, r.u, lam))
+
     def event(self, lo, hi):
         """Locate, break and cascade inside the bracket lo = (λ, q) (below) … hi (crossed)."""
-        ro, u_max = self.ropts, abs(self.M.u_max)
-        while (hi[0] - lo[0]) * u_max > ro.tol_mm:
-            mid = 0.5 * (lo[0] + hi[0])
-            r = self.solve_at(lo[1], lo[0], mid)
-            if r.status is not Status.CONVERGED:
-                raise _Stop(r.status, f"no equilibrium at λ = {mid:.8g} while locating an event")
-            if self.worst(self.ratios(self.M, r.u, mid))[0] >= 1.0:
-                hi = (mid, r.u)
-            else:
-                lo = (mid, r.u)
-        width = (hi[0] - lo[0]) * u_max
-        _, ci, e = self.worst(self.ratios(self.M, hi[1], hi[0]))
-        g_lo = self.ratios(self.M, lo[1], lo[0])[ci][e] - 1.0
-        g_hi = self.ratios(self.M, hi[1], hi[0])[ci][e] - 1.0
-        w = float(np.clip(-g_lo / (g_hi - g_lo), 0.0, 1.0)) if g_hi > g_lo else 1.0
-        lam = lo[0] + w * (hi[0] - lo[0])                      # secant inside the last bracket
-        r = self.solve_at(lo[1], lo[0], lam)
-        q = r.u if r.status is Status.CONVERGED else hi[1]
+        u_max = self.M.u_max
+        plo = Probe(lo[0] * u_max, lo[1], self.ratios(self.M, lo[1], lo[0]))
+        phi = Probe(hi[0] * u_max, hi[1], self.ratios(self.M, hi[1], hi[0]))
+        if u_max < 0:                                          # shrink works in increasing u
+            raise _Stop(Status.CONVERGED, "rupture paths need u_max > 0 (tension)")
+        plo, phi, _ = shrink(plo, phi, lambda p, u: self.probe(p, u / u_max), self.ropts.tol_mm)
+        width = phi.u - plo.u
+        _, ci, e = worst(phi.ratios)
+        lam = secant_point(plo, phi) / u_max                   # secant inside the last bracket
+        r = self.solve_at(plo.state, plo.u / u_max, lam)
+        q = r.u if r.status is Status.CONVERGED else phi.state
         if r.status is not Status.CONVERGED:
-            lam = hi[0]
+            lam = phi.u / u_max
         ev0, E0 = self.energy(q, lam)
         self.record(lam, q, r.iterations, r.residual, "before")
         row_before = len(self.rows) - 1

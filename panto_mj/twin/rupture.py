@@ -13,8 +13,8 @@ The criteria are evaluated on the twin's own geometry: every link's two end
 points are read from the bodies (or grip sites) of *its* tree, which after
 a pivot break are the fiber layer's own point, and fed to the same
 :class:`~panto_mj.model.rupture.BoundCriterion` as the reference.  Events
-are located like the reference's (bisection in u down to ``tol_mm``, then a
-secant step), the sheet is settled at the same u after each break (the
+are located like the reference's (:mod:`panto_mj.solve.rupture_locate`:
+the bracket in u shrunk to ``tol_mm``, then a secant step), the sheet is settled at the same u after each break (the
 drop: heavily damped stepping, as every point), and cascades break the most
 exceeded element first.  Settling after a drop may need many steps:
 ``drop_steps`` allows them.
@@ -31,6 +31,7 @@ import numpy as np
 from ..model.rupture import RuptureError, bound_criteria, break_elements, carries_load, extend_positions
 from ..model.rupture.criteria import axial_family
 from ..solve.rupture_events import RuptureEvent, describe
+from ..solve.rupture_locate import Probe, secant_point, shrink, worst
 from .options import dof_stiffness
 from .quasistatic import Simulator
 from .read import _body_points
@@ -190,8 +191,7 @@ class _Run:
             out.append(r)
         return out
 
-    worst = staticmethod(lambda rs: max(((float(r[int(np.argmax(r))]), ci, int(np.argmax(r)))
-                                         for ci, r in enumerate(rs) if len(r)), default=(-np.inf, -1, -1)))
+    worst = staticmethod(worst)
 
     # ------------------------------------------------------------ settling
     CHUNK = 50        # steps between progress checks
@@ -284,23 +284,21 @@ class _Run:
         self.sim._stiff = dof_stiffness(m, parts=True)
         self.sim.set_tau(self.sim.tau)
 
+    def probe(self, lo, u):
+        """Settle at u (mm) from the probe lo; the new probe."""
+        st = self.solve_from(lo.state, lo.u, u)
+        return Probe(u, st, self.ratios())
+
     def event(self, lo, u_lo, hi, u_hi):
-        while u_hi - u_lo > self.tol_mm:
-            mid = 0.5 * (u_lo + u_hi)
-            st = self.solve_from(lo, u_lo, mid, hi, u_hi)
-            if self.worst(self.ratios())[0] >= 1.0:
-                hi, u_hi = st, mid
-            else:
-                lo, u_lo = st, mid
-        width = u_hi - u_lo
-        self.at(hi)
-        _, ci, e = self.worst(self.ratios())
-        g_hi = self.ratios()[ci][e] - 1.0
         self.at(lo)
-        g_lo = self.ratios()[ci][e] - 1.0
-        w = float(np.clip(-g_lo / (g_hi - g_lo), 0.0, 1.0)) if g_hi > g_lo else 1.0
-        u = u_lo + w * width
-        self.solve_from(lo, u_lo, u, hi, u_hi)
+        plo = Probe(u_lo, lo, self.ratios())
+        self.at(hi)
+        phi = Probe(u_hi, hi, self.ratios())
+        plo, phi, _ = shrink(plo, phi, self.probe, self.tol_mm)
+        width = phi.u - plo.u
+        _, ci, e = worst(phi.ratios)
+        u = secant_point(plo, phi)
+        self.solve_from(plo.state, plo.u, u, phi.state, phi.u)
         R0, E0 = self.sim.reaction(), self.energy()
         self.record(u, "before")
         elements, first = [], True
