@@ -31,6 +31,7 @@ def test_reference_with_rupture_writes_curve_events_and_plot(tmp_path, capsys):
         k = int(np.flatnonzero(np.isclose(u, e["u_mm"], rtol=0, atol=1e-6))[0])
         assert R[k] == pytest.approx(e["R_before_N"]) and R[k + 1] == pytest.approx(e["R_after_N"])
     assert (tmp_path / "saw.png").stat().st_size > 10_000
+    assert (tmp_path / "saw.broken.png").stat().st_size > 10_000     # the sheet after the last event
 
 
 @pytest.mark.parametrize("args, words", [

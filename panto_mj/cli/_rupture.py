@@ -45,9 +45,14 @@ def run_reference(args, lat, model, criteria) -> int:
         print(f"wrote {p}")
     if args.plot:
         from ..viz.plots import save
-        from ..viz.sawtooth import sawtooth
+        from ..viz.sawtooth import broken_lattice, sawtooth
         save(sawtooth([("reference", res)], res.events, title=lat.describe().split(":")[0]), args.plot)
         print(f"wrote {args.plot}")
+        if res.events:
+            last = res.events[-1].row_after
+            extra = args.plot[:-4] + ".broken.png" if args.plot.lower().endswith(".png") else args.plot + ".broken.png"
+            save(broken_lattice(res, last), extra)
+            print(f"wrote {extra}")
     if not res.ok:
         raise UserError(f"the path stopped early: {res.message} (the CSV holds the converged points)")
     return 0

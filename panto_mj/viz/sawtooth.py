@@ -7,7 +7,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-__all__ = ["sawtooth"]
+from matplotlib.collections import LineCollection  # noqa: E402
+
+__all__ = ["sawtooth", "broken_lattice"]
 
 
 def _short(ev):
@@ -40,3 +42,41 @@ def sawtooth(curves, events=(), title=None, other_events=None):
     ax.set_title(title or f"{len(events)} rupture events", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def broken_lattice(result, row=-1, ax=None):
+    """The sheet at one row of a rupture path (default: the last), broken elements shown.
+
+    Links are drawn between the points the model joins them to, so a broken
+    pivot shows its two fiber layers apart (the gap); intact links are grey,
+    broken ones red and dashed; broken pivots get a red ring at each layer.
+    """
+    model = result.model
+    lat = model.lattice
+    X = result.X[row]
+    axial = next(f for f in model.families if f.kind == "a" and len(f.pairs) == len(lat.links))
+    broken_links = np.asarray(axial.k) == 0
+    own = ax is None
+    if own:
+        fig, ax = plt.subplots(figsize=(7.2, 3.4))
+    seg = X[axial.pairs]
+    ax.add_collection(LineCollection(seg[~broken_links], colors="0.45", linewidths=1.6))
+    if broken_links.any():
+        ax.add_collection(LineCollection(seg[broken_links], colors="tab:red", linewidths=1.4, linestyles="--"))
+    br = model.meta.get("broken", {"pivots": [], "links": []})
+    obs = model.observe
+    for c in br["pivots"]:
+        pts = [c] if obs is None else sorted(set(int(v) for v in obs[c]))
+        ax.scatter(X[pts, 0], X[pts, 1], s=40, facecolors="none", edgecolors="tab:red", linewidths=1.4, zorder=4)
+    intact = [int(c) for c in lat.pivots if int(c) not in br["pivots"]]
+    ax.scatter(X[intact, 0], X[intact, 1], s=8, c="k", zorder=3)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(f"u = {result.u_mm[row]:.3g} mm: {len(br['pivots'])} pivots, {len(br['links'])} links broken "
+                 f"(red)", fontsize=10)
+    if own:
+        fig.tight_layout()
+        return fig
+    return ax
