@@ -7,8 +7,13 @@ from ..solve.rupture_path import RuptureOptions, solve_rupture_path
 from ._common import UserError, print_table
 
 
+def _clean(v, floor=1e-12):
+    """Round-off of a vanished reaction (no load path: |R| ~ 1e-14 N) printed as 0."""
+    return 0.0 if abs(v) < floor else v
+
+
 def event_rows(events):
-    return [(ev.index, ev.u_mm, ev.R_before_N, ev.R_after_N, ev.energy_released_Nmm,
+    return [(ev.index, ev.u_mm, _clean(ev.R_before_N), _clean(ev.R_after_N), ev.energy_released_Nmm,
              "; ".join(f"pivot {e['node']}" if e["kind"] == "pivot" else
                        f"link {e['link_in_segment']} of {e['segment'][0]}-{e['segment'][1]}" for e in ev.elements))
             for ev in events]
