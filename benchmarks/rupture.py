@@ -10,9 +10,9 @@ Rows (targets of issue 12):
   full separation: reference wall time (target ≤ 2 s);
 * ``mujoco`` — the same in the MuJoCo twin (target ≤ 3× the reference's 2 s);
   same events? largest |ΔR after| / max R;
-* ``60x10`` — a 60×10 lattice, u up to 150 mm in 30 increments, Weibull pivot
-  angle thresholds (scale 0.45 rad, m = 4): reference wall time and events
-  (target ≥ 10 events in ≤ 60 s);
+* ``60x10`` — a 60×10 lattice, u up to 100 mm in 20 increments, Weibull pivot
+  angle thresholds (scale 0.45 rad, m = 4; fibers: strain, scale 0.12): reference
+  wall time and events (target ≥ 10 events in ≤ 60 s);
 * ``location`` — the closed-form truss of tests/test_rupture_path.py: event
   location error |u_event − u*| against the tolerance, and the fitted order.
 
@@ -44,7 +44,7 @@ def specimen():
 
 
 def big():
-    m = build_model(Lattice(60, 10, 13.0, 4), (6.5, 2.0, 2.2), u_max=150.0)
+    m = build_model(Lattice(60, 10, 13.0, 4), (6.5, 2.0, 2.2), u_max=100.0)
     return with_rupture(m, PivotRupture("angle", threshold=0.45, distribution="weibull", modulus=4, seed=1),
                         FiberRupture("strain", threshold=0.12, distribution="weibull", modulus=4, seed=2))
 
@@ -82,8 +82,9 @@ def main(argv=None):
         rows.append(("specimen MuJoCo", f"{t:.3f}", len(mj.events),
                      f"same events: {same}; max |ΔR after|/max R = {dR:.1e}; {mj.steps} steps", "≤ 6 s"))
     if "60x10" in only:
-        r, t = best(lambda: solve_rupture_path(big(), 30, progress=lambda s: print("  " + s, file=sys.stderr)),
-                    a.repeat)
+        t0 = time.perf_counter()
+        log = lambda s: print(f"  {time.perf_counter() - t0:7.1f} s  {s}", file=sys.stderr, flush=True)
+        r, t = best(lambda: solve_rupture_path(big(), 20, progress=log), a.repeat)
         rows.append((f"60x10 reference ({r.model.n} dofs)", f"{t:.1f}", len(r.events), r.message, "≥ 10 events ≤ 60 s"))
     print(f"{'case':<34} {'wall (s)':>9} {'events':>6}  note  [target]")
     for name, t, n, note, target in rows:

@@ -19,10 +19,10 @@ def test_reference_with_rupture_writes_curve_events_and_plot(tmp_path, capsys):
     assert main(["reference", *RUPTURE, "--out", str(out), "--plot", str(tmp_path / "saw.png")]) == 0
     text = capsys.readouterr().out
     assert "event" in text and "separated" in text
-    rows = list(csv.DictReader(open(out)))
-    ev = json.load(open(tmp_path / "curve.events.json"))
+    rows = list(csv.DictReader(out.read_text().splitlines()))
+    ev = json.loads((tmp_path / "curve.events.json").read_text())
     assert ev["events"] and ev["specimen"]["nx"] == 6
-    lines = list(csv.DictReader(open(tmp_path / "curve.events.csv")))
+    lines = list(csv.DictReader((tmp_path / "curve.events.csv").read_text().splitlines()))
     assert len(lines) == sum(len(e["elements"]) for e in ev["events"])
     # the curve holds the drop: two rows at each event's u, R before then after
     u = np.array([float(r["u_mm"]) for r in rows])

@@ -2,6 +2,8 @@
 energy balance, loose fragments, bad options."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -122,7 +124,7 @@ def test_specimen_runs_to_full_separation_through_pivot_and_fiber_breaks(tmp_pat
     csv_path, js = events_path(tmp_path / "c.csv", "csv"), events_path(tmp_path / "c.csv", "json")
     write_events_csv(r.events, csv_path)
     write_events_json(r.events, js)
-    lines = open(csv_path).read().splitlines()
+    lines = Path(csv_path).read_text().splitlines()
     assert len(lines) == 1 + sum(len(ev.elements) for ev in r.events)
 
 

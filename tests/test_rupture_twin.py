@@ -104,7 +104,7 @@ def test_simulate_command_with_rupture_writes_recording_and_events(tmp_path, cap
     assert (tmp_path / "sim.events.csv").exists() and (tmp_path / "sim.events.json").exists()
     text = capsys.readouterr().out
     assert "pivot" in text
-    ev = __import__("json").load(open(tmp_path / "sim.events.json"))["events"]
+    ev = __import__("json").loads((tmp_path / "sim.events.json").read_text())["events"]
     assert ev and np.sum(np.isclose(rec.u_mm, ev[0]["u_mm"])) == 2    # before and after the drop, at one u
 
 
