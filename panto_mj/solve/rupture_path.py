@@ -45,7 +45,7 @@ from .reference import PathResult
 from .relax import descend, equilibrium
 from .rupture_events import RuptureEvent
 from .rupture_locate import Probe, secant_point, shrink, worst
-from .solvers import NewtonOptions, Status, factorize
+from .solvers import LinearSolver, NewtonOptions, Status
 
 __all__ = ["RuptureOptions", "RupturePath", "solve_rupture_path"]
 
@@ -107,6 +107,7 @@ class _Run:
                        "link": [int(l) for l in br["links"]]}
         self.M, _ = anchor_free_fragments(model, model.X0)
         self.rows = []          # (lam, model, q, iterations, residual, tag)
+        self.ls = LinearSolver()  # large sparse systems: CG preconditioned by a lagged factorisation
         self.events = []
 
     # ------------------------------------------------------------ pieces
@@ -127,12 +128,12 @@ class _Run:
         up = q
         try:
             _, K, dsdl = M.linearize(q, lam)
-            up = q - factorize(K)(dsdl) * (lam_new - lam)
+            up = q - self.ls(K)(dsdl) * (lam_new - lam)
         except (RuntimeError, np.linalg.LinAlgError):
             pass
-        r = equilibrium(M, up, lam_new, self.opts)
+        r = equilibrium(M, up, lam_new, self.opts, self.ls)
         if r.status is not Status.CONVERGED and up is not q:
-            r = equilibrium(M, q, lam_new, self.opts)
+            r = equilibrium(M, q, lam_new, self.opts, self.ls)
         return r
 
     def record(self, lam, q, its, res, tag):
@@ -152,6 +153,7 @@ class _Run:
         X = extend_positions(X, self.M, M)
         M, _ = anchor_free_fragments(M, X)
         self.M = M
+        self.ls = LinearSolver()            # the tangent changed (and may have grown): a fresh preconditioner
         return M.displacements(X)
 
     # ------------------------------------------------------------ one event
