@@ -47,3 +47,17 @@ def test_bad_rupture_options_exit_2_with_one_line(tmp_path, capsys, args, words)
     assert main(["reference", *args, "--out", str(tmp_path / "c.csv")]) == 2
     err = capsys.readouterr().err.strip()
     assert words in err and len(err.splitlines()) == 1
+
+
+def test_animation_goes_through_every_increment_and_event(tmp_path, capsys):
+    gif = tmp_path / "a.gif"
+    args = ["reference", "--nx", "2", "--subdivisions", "1", "--pitch", "10", "--a", "5", "--b", "0.5", "--s", "3",
+            "--u-max", "10", "--points", "5", "--pivot-rupture", "angle", "--pivot-threshold", "0.3",
+            "--out", str(tmp_path / "t.csv"), "--animate", str(gif)]
+    assert main(args) == 0
+    from PIL import Image
+    n_rows = len((tmp_path / "t.csv").read_text().splitlines()) - 1
+    with Image.open(gif) as im:
+        assert im.n_frames == n_rows == 6 + 2                     # 5 increments + λ = 0, before and after the break
+    assert main(["reference", "--out", str(tmp_path / "n.csv"), "--animate", str(gif)]) == 2
+    assert "--animate shows a path through rupture" in capsys.readouterr().err

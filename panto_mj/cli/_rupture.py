@@ -58,6 +58,11 @@ def run_reference(args, lat, model, criteria) -> int:
             extra = args.plot[:-4] + ".broken.png" if args.plot.lower().endswith(".png") else args.plot + ".broken.png"
             save(broken_lattice(res, last), extra)
             print(f"wrote {extra}")
+    if args.animate:
+        from ..viz.animation import write_animation
+        from ..viz.sawtooth import rupture_frames
+        write_animation(rupture_frames(res), args.animate, fps=6.0)
+        print(f"wrote {args.animate}")
     if not res.ok:
         raise UserError(f"the path stopped early: {res.message} (the CSV holds the converged points)")
     return 0

@@ -21,7 +21,10 @@ def add_arguments(p):
                    help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
     p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm); with "
                                                 "rupture also NAME.events.csv and NAME.events.json")
-    p.add_argument("--plot", help="PNG of R-λ and the energy split (with rupture: the sawtooth R-u, events marked)")
+    p.add_argument("--plot", help="PNG of R-λ and the energy split (with rupture: the sawtooth R-u, events marked, "
+                                  "and NAME.broken.png, the sheet after the last event)")
+    p.add_argument("--animate", help="with rupture: a GIF going through every increment and event (sawtooth and "
+                                     "sheet, broken elements in red)")
 
 
 def run(args) -> int:
@@ -30,6 +33,8 @@ def run(args) -> int:
     lat = lattice_from_args(args)
     model = build_model(lat, (args.a, args.b, args.s), u_max=args.u_max, bending=args.bending)
     criteria = rupture_criteria_from_args(args)
+    if args.animate and not criteria:
+        raise UserError("--animate shows a path through rupture: give --pivot-rupture or --fiber-rupture")
     if criteria:
         from ._rupture import run_reference
         return run_reference(args, lat, model, criteria)
