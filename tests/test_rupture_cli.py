@@ -61,3 +61,16 @@ def test_animation_goes_through_every_increment_and_event(tmp_path, capsys):
         assert im.n_frames == n_rows == 6 + 2                     # 5 increments + λ = 0, before and after the break
     assert main(["reference", "--out", str(tmp_path / "n.csv"), "--animate", str(gif)]) == 2
     assert "--animate shows a path through rupture" in capsys.readouterr().err
+
+
+def test_per_element_thresholds_from_a_file(tmp_path, capsys):
+    thr = tmp_path / "thr.json"
+    thr.write_text(json.dumps({"pivots": [9, 9, 9, 0.25, 9, 9, 9]}))      # only the central pivot (node 6) is weak
+    assert main(["reference", "--u-max", "30", "--points", "10", "--pivot-rupture", "angle", "--distribution",
+                 "per_element", "--thresholds", str(thr), "--out", str(tmp_path / "c.csv")]) == 0
+    ev = json.loads((tmp_path / "c.events.json").read_text())["events"]
+    assert [e["node"] for x in ev for e in x["elements"]] == [6]
+    thr.write_text(json.dumps({"pivots": [1.0, 2.0]}))
+    assert main(["reference", "--pivot-rupture", "angle", "--distribution", "per_element", "--thresholds", str(thr),
+                 "--out", str(tmp_path / "c.csv")]) == 2
+    assert "7 pivots" in capsys.readouterr().err

@@ -77,8 +77,12 @@ def add_rupture_args(p):
                    help="links break in tension at an axial strain (–) or axial force (N)")
     g.add_argument("--fiber-threshold", type=float, default=None,
                    help="link break value (or Weibull scale): – for strain, N for force")
-    g.add_argument("--distribution", choices=["uniform", "weibull"], default="uniform",
-                   help="same threshold everywhere (default) or a Weibull draw per element")
+    g.add_argument("--distribution", choices=["uniform", "weibull", "per_element"], default="uniform",
+                   help="same threshold everywhere (default), a Weibull draw per element, or per_element "
+                        "values from --thresholds")
+    g.add_argument("--thresholds", default=None,
+                   help="JSON {\"pivots\": [...], \"links\": [...]}: one threshold per pivot (order of the "
+                        "main-node numbering) and/or per link, in the criterion's unit (--distribution per_element)")
     g.add_argument("--weibull-modulus", type=float, default=10.0,
                    help="Weibull modulus m, – (default 10; larger is less scatter)")
     g.add_argument("--seed", type=int, default=0,
@@ -90,6 +94,17 @@ def add_rupture_args(p):
 def rupture_criteria_from_args(args) -> list:
     """The PivotRupture/FiberRupture criteria the rupture options ask for (empty: no rupture)."""
     from ..model.rupture import FiberRupture, PivotRupture
+    per = None
+    if (args.distribution == "per_element") != (args.thresholds is not None):
+        raise UserError("--distribution per_element and --thresholds FILE.json go together")
+    if args.thresholds is not None:
+        try:
+            with open(args.thresholds) as fh:
+                per = json.load(fh)
+        except (OSError, json.JSONDecodeError) as exc:
+            raise UserError(f"--thresholds {args.thresholds}: cannot read it as JSON ({exc})") from None
+        if not isinstance(per, dict) or not set(per) <= {"pivots", "links"}:
+            raise UserError(f"--thresholds {args.thresholds}: expected {{\"pivots\": [...], \"links\": [...]}}")
     out = []
     for k, (which, cls) in enumerate((("pivot", PivotRupture), ("fiber", FiberRupture))):
         crit, thr = getattr(args, f"{which}_rupture"), getattr(args, f"{which}_threshold")
@@ -97,10 +112,16 @@ def rupture_criteria_from_args(args) -> list:
             raise UserError(f"--{which}-threshold {thr:g} needs --{which}-rupture (the criterion it belongs to)")
         if crit is None:
             continue
+        if per is not None:
+            key = "pivots" if which == "pivot" else "links"
+            if key not in per:
+                raise UserError(f"--thresholds {args.thresholds}: no \"{key}\" list for --{which}-rupture {crit}")
+            out.append(cls(crit, distribution="per_element", values=per[key]))
+            continue
         if thr is None:
             raise UserError(f"--{which}-rupture {crit} needs --{which}-threshold (the break value)")
         out.append(cls(crit, threshold=thr, distribution=args.distribution, modulus=args.weibull_modulus,
                        seed=args.seed + k))
     if not out and args.distribution != "uniform":
-        raise UserError("--distribution weibull needs --pivot-rupture or --fiber-rupture")
+        raise UserError(f"--distribution {args.distribution} needs --pivot-rupture or --fiber-rupture")
     return out
