@@ -151,3 +151,21 @@ def test_bad_path_options_and_models_without_criteria():
         solve_rupture_path(build_model(paper_specimen()), 4)
     with pytest.raises(RuptureError, match="increasing"):
         solve_rupture_path(_specimen(), lams=[0.0, 0.5, 0.4])
+
+
+def test_a_cascade_breaks_several_elements_at_one_u_in_order():
+    """Uniform pivot thresholds on the symmetric specimen: the first break overloads its mirror
+    image at the same u; both go in one event, the second because of the first."""
+    m = with_rupture(build_model(paper_specimen(), (6.5, 2.0, 2.2), u_max=30.0), PivotRupture("angle", threshold=0.2))
+    r = solve_rupture_path(m, 30)
+    cascades = [ev for ev in r.events if len(ev.elements) > 1]
+    assert cascades
+    ev = cascades[0]
+    first, second = ev.elements[:2]
+    assert first["ratio"] == pytest.approx(1.0, abs=1e-3)        # located at its threshold
+    assert second["ratio"] >= 1.0                                # exceeded only after the first broke
+    X = r.model.positions(r.q[ev.row_before], r.lam[ev.row_before])
+    before = m.meta["rupture"][0].ratio(r.model, X)
+    assert before[second["index"]] < 1.0 <= second["ratio"]
+    assert sorted(ev.nodes) in ([4, 5], [7, 8])                  # the edge pair nearer one grip (symmetry)
+    assert abs(ev.R_after_N) < 1e-9                              # and the sheet is cut through
