@@ -117,3 +117,16 @@ def test_20x3_breaks_in_mujoco_as_in_the_reference():
     m = with_rupture(m, PivotRupture("angle", threshold=0.5, distribution="weibull", modulus=8, seed=1),
                      FiberRupture("strain", threshold=0.12, distribution="weibull", modulus=8, seed=2))
     _compare(m, 30, max_steps=2000)
+
+
+def test_layers_layout_reaches_the_reference_path_intact():
+    """The rupture twin's layout (star trees split per fiber layer at the pivots) is the same sheet."""
+    from panto_mj.solve.reference import solve_path
+    from panto_mj.twin.quasistatic import simulate
+    from panto_mj.twin.spec import model_to_spec
+    model = build_model(paper_specimen(), (6.5, 2.0, 2.2))
+    res = simulate(model_to_spec(model, layout="layers"), SimOptions(points=10))
+    ref = solve_path(model, 10, "newton")
+    assert res.ok
+    assert np.max(np.abs(res.R - ref.R[1:])) < 1e-5 * ref.R[-1]
+    assert np.max(np.abs(res.main_xy - ref.main_xy[1:])) < 1e-4

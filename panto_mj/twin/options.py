@@ -20,7 +20,7 @@ __all__ = ['FORMAT', 'LAYOUTS', 'TEXT_NAME', 'MjcfError', 'VisualOptions', 'Dyna
 
 
 FORMAT = "panto-mjcf/1"
-LAYOUTS = ("fiber", "forest", "star")
+LAYOUTS = ("fiber", "forest", "star", "layers")
 TEXT_NAME = "panto_mj"
 _NAME = re.compile(r"^([a-z])(\d+)_(\d+)(r?)$")
 _HINGE, _SLIDE = mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE

@@ -96,9 +96,9 @@ class _Plan(SpringCarriers, EffectCarriers):
 
         if layout not in LAYOUTS:
             raise MjcfError(f"layout = {layout!r}: use one of {', '.join(LAYOUTS)}")
-        if layout == "star":
-            self._stars(dir_z)
-        for f, nodes in enumerate(lat.fibers if layout != "star" else ()):
+        if layout in ("star", "layers"):
+            self._stars(dir_z, by_layer=layout == "layers")
+        for f, nodes in enumerate(lat.fibers if layout not in ("star", "layers") else ()):
             nodes = [int(n) for n in nodes]
             if layout == "fiber":
                 chains = [nodes]
@@ -116,8 +116,11 @@ class _Plan(SpringCarriers, EffectCarriers):
                 self.connects.append((p, c, prim))
         self._springs()
 
-    def _stars(self, dir_z):
-        """One tree per main node: its half-segments as rays; connects at segment midpoints."""
+    def _stars(self, dir_z, by_layer=False):
+        """One tree per main node: its half-segments as rays; connects at segment midpoints.
+
+        ``by_layer`` (layout ``layers``): one tree per fiber layer at each pivot, the two pinned
+        by a connect at the pivot, so a pivot can come apart at run time (rupture)."""
         lat, X0 = self.lat, self.lat.X0
         rays = {c: [] for c in range(lat.n_main)}
         nsub = lat.subdivisions
@@ -138,27 +141,38 @@ class _Plan(SpringCarriers, EffectCarriers):
                 for seq, z in rays[c]:
                     self._grow(seq, None, g, z)
                 continue
-            (seq1, z1), rest = rays[c][0], rays[c][1:]
-            th = _ang(X0[seq1[1]] - X0[c])
-            name = self._new_copy(c)
-            root = self._add_body(_Body(name, c, -1, X0[c].copy(), th, joints=[
-                (f"{name}_x", _SLIDE, (1, 0, 0), (0, 0, 0)),
-                (f"{name}_y", _SLIDE, (0, 1, 0), (0, 0, 0)),
-                (f"{name}_r", _HINGE, (0, 0, 1), (0, 0, 0))]))
-            self._register(c, root)
-            # the first ray's first link is rigid with the root: a slide only
-            b1 = seq1[1]
-            lk = self.link_of[(c, b1)]
-            n1 = self._new_copy(b1)
-            sl = f"slide_{n1}"
-            first = self._add_body(_Body(n1, b1, root, X0[b1].copy(), th,
-                                         joints=[(sl, _SLIDE, (1, 0, 0), (0, 0, 0))], link=lk, family_z=z1))
-            self._register(b1, first)
-            self.link_carrier[lk] = first
-            self.link_slide[lk] = sl
-            self._grow(seq1[1:], first, None, z1)
-            for seq, z in rest:
-                self._grow(seq, root, None, z)
+            groups = [rays[c]]
+            if by_layer:
+                fam = lambda seq: int(lat.link_family[self.link_of[(seq[0], seq[1])]])
+                groups = [[r for r in rays[c] if fam(r[0]) == k] for k in (0, 1)]
+            for group in groups:
+                if group:
+                    self._star(c, group)
+
+    def _star(self, c, group):
+        """One free tree rooted at main node c holding the rays of ``group``."""
+        X0 = self.lat.X0
+        (seq1, z1), rest = group[0], group[1:]
+        th = _ang(X0[seq1[1]] - X0[c])
+        name = self._new_copy(c)
+        root = self._add_body(_Body(name, c, -1, X0[c].copy(), th, joints=[
+            (f"{name}_x", _SLIDE, (1, 0, 0), (0, 0, 0)),
+            (f"{name}_y", _SLIDE, (0, 1, 0), (0, 0, 0)),
+            (f"{name}_r", _HINGE, (0, 0, 1), (0, 0, 0))]))
+        self._register(c, root)
+        # the first ray's first link is rigid with the root: a slide only
+        b1 = seq1[1]
+        lk = self.link_of[(c, b1)]
+        n1 = self._new_copy(b1)
+        sl = f"slide_{n1}"
+        first = self._add_body(_Body(n1, b1, root, X0[b1].copy(), th,
+                                     joints=[(sl, _SLIDE, (1, 0, 0), (0, 0, 0))], link=lk, family_z=z1))
+        self._register(b1, first)
+        self.link_carrier[lk] = first
+        self.link_slide[lk] = sl
+        self._grow(seq1[1:], first, None, z1)
+        for seq, z in rest:
+            self._grow(seq, root, None, z)
 
     # ------------------------------------------------------------------ bodies
     def _add_body(self, b: _Body) -> int:

@@ -1,8 +1,10 @@
 """The MuJoCo twin breaks too: a quasi-static run through rupture events.
 
-The twin is generated from the intact model with the ``fiber`` layout (one
-kinematic tree per fiber, a ``connect`` equality at every pivot), so a
-broken pivot is its connect switched off at run time (``MjData.eq_active``)
+The twin is generated from the intact model with the ``layers`` layout (the
+``star`` layout with one tree per fiber layer at each pivot, pinned together
+by a ``connect`` equality; 8× cheaper per step than the ``fiber`` layout on
+20×3, measured; ``fiber`` — one tree per fiber — when a segment has a single
+link), so a broken pivot is its connect switched off at run time (``MjData.eq_active``)
 and its shear springs' stiffnesses set to zero; a broken link has its slide
 stiffness and the hinge/tendon stiffnesses of the springs that need it set
 to zero.  Which springs go is decided by the model-side rupture modifier
@@ -128,7 +130,8 @@ class _Run:
             raise RuptureError("the MuJoCo rupture run starts from an intact model (this one has broken "
                                "elements already)")
         self.intact, self.M = model, model
-        self.sim = _BreakingSimulator(model_to_spec(model, layout="fiber"), options)
+        self.layout = "layers" if model.lattice.subdivisions >= 2 else "fiber"
+        self.sim = _BreakingSimulator(model_to_spec(model, layout=self.layout), options)
         self.tw, self.o = self.sim.tw, options
         self.tol_mm, self.drop_steps, self.progress = tol_mm, drop_steps, progress
         self.broken = {"pivot": [], "link": []}
@@ -338,7 +341,7 @@ def simulate_rupture(model, options: SimOptions = SimOptions(), tol_mm: float = 
     ----------
     model : Model
         The intact model with criteria (:func:`panto_mj.model.rupture.with_rupture`); its twin is
-        generated here with the ``fiber`` layout.  ``options.u_max_mm`` defaults to ``model.u_max``.
+        generated here (``layers`` layout, see the module docstring).  ``options.u_max_mm`` defaults to ``model.u_max``.
     options : SimOptions
         Load grid and settling settings of :func:`panto_mj.twin.quasistatic.simulate`.
     tol_mm : float
