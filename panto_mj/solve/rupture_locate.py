@@ -54,7 +54,8 @@ def secant_point(lo: Probe, hi: Probe) -> float:
 
 
 def shrink(lo: Probe, hi: Probe, solve, tol: float):
-    """Shrink the bracket (lo, hi) to width ≤ tol (mm); ``solve(lo, u) -> Probe`` solves at u from lo.
+    """Shrink the bracket (lo, hi) to width ≤ tol (mm); ``solve(lo, hi, u) -> Probe`` solves at u
+    from lo (hi may serve a predictor).
 
     Returns the final (lo, hi) and the number of solves.
     """
@@ -66,14 +67,14 @@ def shrink(lo: Probe, hi: Probe, solve, tol: float):
         for x in (a, b):
             if not lo.u < x < hi.u:
                 continue
-            p = solve(lo, x)
+            p = solve(lo, hi, x)
             n += 1
             if p.crossed:
                 hi = p
                 break
             lo = p
         if hi.u - lo.u > 0.5 * width and hi.u - lo.u > tol:
-            p = solve(lo, 0.5 * (lo.u + hi.u))
+            p = solve(lo, hi, 0.5 * (lo.u + hi.u))
             n += 1
             lo, hi = (lo, p) if p.crossed else (p, hi)
     return lo, hi, n

@@ -172,7 +172,7 @@ class _Run:
         phi = Probe(hi[0] * u_max, hi[1], self.ratios(self.M, hi[1], hi[0]))
         if u_max < 0:                                          # shrink works in increasing u
             raise _Stop(Status.CONVERGED, "rupture paths need u_max > 0 (tension)")
-        plo, phi, _ = shrink(plo, phi, lambda p, u: self.probe(p, u / u_max), self.ropts.tol_mm)
+        plo, phi, _ = shrink(plo, phi, lambda p, _hi, u: self.probe(p, u / u_max), self.ropts.tol_mm)
         width = phi.u - plo.u
         _, ci, e = worst(phi.ratios)
         lam = secant_point(plo, phi) / u_max                   # secant inside the last bracket

@@ -198,12 +198,12 @@ class _Run:
 
     # ------------------------------------------------------------ settling
     CHUNK = 50        # steps between progress checks
-    PROGRESS = 0.5    # a chunk must at least halve the residual, or τ grows tenfold
+    PROGRESS = 0.9    # a chunk must cut the residual by a tenth, or τ grows tenfold
 
     def settle(self, u, R_guess=None, max_steps=None, start=None):
         """Settle at u (mm) from the current state, in chunks of ``CHUNK`` steps.
 
-        A chunk that does not halve the residual (or blows up) restarts from the start state
+        A chunk that does not cut the residual by a tenth (or blows up) restarts from the start state
         with τ ten times larger, up to ``tau_max_s`` (where stepping goes on to ``max_steps``);
         after a point that settles in ≤ relax_steps steps τ is divided by ten, and after each
         event it is reset to ``tau_s``: soft modes left by a break settle slowly, and more
@@ -287,9 +287,11 @@ class _Run:
         self.sim._stiff = dof_stiffness(m, parts=True)
         self.sim.set_tau(self.sim.tau)
 
-    def probe(self, lo, u):
-        """Settle at u (mm) from the probe lo; the new probe."""
-        st = self.solve_from(lo.state, lo.u, u)
+    def probe(self, lo, hi, u):
+        """Settle at u (mm) from the interpolation of the probes lo and hi, light damping first."""
+        if self.sim.tau > self.o.tau_s * (1 + 1e-9):
+            self.sim.set_tau(self.o.tau_s)
+        st = self.solve_from(lo.state, lo.u, u, hi.state, hi.u)
         return Probe(u, st, self.ratios())
 
     def event(self, lo, u_lo, hi, u_hi):
