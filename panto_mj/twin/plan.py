@@ -121,7 +121,7 @@ class _Plan(SpringCarriers, EffectCarriers):
 
         ``by_layer`` (layout ``layers``): one tree per fiber layer at each pivot, the two pinned
         by a connect at the pivot, so a pivot can come apart at run time (rupture)."""
-        lat, X0 = self.lat, self.lat.X0
+        lat = self.lat
         rays = {c: [] for c in range(lat.n_main)}
         nsub = lat.subdivisions
         for f, nodes in enumerate(lat.fibers):

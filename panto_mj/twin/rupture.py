@@ -166,7 +166,7 @@ class _Run:
                 h_other = (0, par)
             elif tw.point_site[other] >= 0:
                 h_other = (1, int(tw.point_site[other]))
-            else:  # pragma: no cover - not a fiber-layout twin
+            else:  # pragma: no cover - not a twin of the fiber or layers layout
                 raise RuptureError(f"link {l}: cannot find the body of its end point {other} in its tree")
             for k, p in enumerate((int(i), int(j))):
                 ends[l, k] = (0, B) if p == pB else h_other
