@@ -109,9 +109,9 @@ def test_simulate_command_with_rupture_writes_recording_and_events(tmp_path, cap
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="last run: the first 5 of 8 events agree (same pivots, R after within "
-                   "1e-5 of max R), then MuJoCo does not settle at u = 52 mm within 2000 steps (residual "
-                   "3.7e-5 N > 1.2e-6 N); 650 s on a loaded machine")
+@pytest.mark.xfail(strict=True, reason="last run (layers layout): the first 2 of 8 events agree (same pivots, R "
+                   "after within 1.1e-5 of max R), then MuJoCo does not settle at u = 48 mm (residual 1.2e-5 N "
+                   "after 10000 steps, tolerance 1.2e-6 N): soft modes after the breaks settle slowly")
 def test_20x3_breaks_in_mujoco_as_in_the_reference():
     m = build_model(Lattice(20, 3, 13.0, 4), (6.5, 2.0, 2.2), u_max=60.0)
     m = with_rupture(m, PivotRupture("angle", threshold=0.5, distribution="weibull", modulus=8, seed=1),
