@@ -149,6 +149,8 @@ def test_bad_path_options_and_models_without_criteria():
         RuptureOptions(max_events=0)
     with pytest.raises(RuptureError, match="with_rupture"):
         solve_rupture_path(build_model(paper_specimen()), 4)
+    with pytest.raises(RuptureError, match="u_max > 0"):
+        solve_rupture_path(_specimen().replace(u_max=-5.0), 4)
     with pytest.raises(RuptureError, match="increasing"):
         solve_rupture_path(_specimen(), lams=[0.0, 0.5, 0.4])
 

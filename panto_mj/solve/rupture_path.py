@@ -170,8 +170,6 @@ class _Run:
         u_max = self.M.u_max
         plo = Probe(lo[0] * u_max, lo[1], self.ratios(self.M, lo[1], lo[0]))
         phi = Probe(hi[0] * u_max, hi[1], self.ratios(self.M, hi[1], hi[0]))
-        if u_max < 0:                                          # shrink works in increasing u
-            raise _Stop(Status.CONVERGED, "rupture paths need u_max > 0 (tension)")
         plo, phi, _ = shrink(plo, phi, lambda p, _hi, u: self.probe(p, u / u_max), self.ropts.tol_mm)
         width = phi.u - plo.u
         _, ci, e = worst(phi.ratios)
@@ -252,6 +250,9 @@ def solve_rupture_path(model, points: int = 20, lam_end: float = 1.0, lams=None,
     lams = np.asarray(lams, float)
     if len(lams) < 2 or np.any(np.diff(lams) <= 0):
         raise RuptureError("the λ grid must be increasing with at least two values")
+    if not model.u_max > 0:
+        raise RuptureError(f"u_max = {model.u_max:g} mm: rupture paths pull the grip (u_max > 0); the criteria "
+                           f"break links in tension and the events are located in increasing u")
     run = _Run(model, opts, options, progress)
     status, message = Status.CONVERGED, ""
     r = equilibrium(run.M, np.zeros(run.M.n), float(lams[0]), opts)
