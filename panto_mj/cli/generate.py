@@ -9,7 +9,7 @@ from ._common import add_lattice_args, add_stiffness_args
 
 # panto_mj.mjcf imports MuJoCo: load it only when the command runs, so that the
 # other commands (and `panto-mj --help`) work even where MuJoCo cannot start
-LAYOUTS = ("star", "fiber", "forest")
+LAYOUTS = ("star", "fiber", "forest", "layers")
 
 NAME = "generate"
 HELP = "write the MuJoCo model (MJCF) of a lattice: capsule links, hinge/slide springs, grips"
@@ -29,7 +29,8 @@ def add_arguments(p):
                         "polynomial stiffness) or ½bδ² (exact)")
     p.add_argument("--layout", choices=LAYOUTS, default="star",
                    help="kinematic trees: star (one per main node, default: fastest), fiber (one per "
-                        "fiber), forest (one per segment)")
+                        "fiber), forest (one per segment), layers (star, one tree per fiber layer at "
+                        "each pivot: pivots can break at run time)")
     p.add_argument("--beam", type=float, default=1.0, help="beam side drawn as capsule diameter, mm (default 1)")
     p.add_argument("--layer-gap", type=float, default=2.0,
                    help="distance between the planes of the two fiber families, mm (default 2)")
