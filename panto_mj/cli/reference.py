@@ -1,11 +1,11 @@
-"""``panto-mj reference``: the equilibrium path of the Piola–Hencky model."""
+"""``panto-mj reference``: the equilibrium path of the Piola–Hencky model (through rupture if asked)."""
 from __future__ import annotations
 
 from ._common import UserError
 from ..model.assembly import build_model
 from ..solve.reference import solve_path
-from ._common import (add_lattice_args, add_path_args, add_stiffness_args, add_test_args, lattice_from_args,
-                      print_table, test_from_args)
+from ._common import (add_lattice_args, add_path_args, add_rupture_args, add_stiffness_args, add_test_args,
+                      lattice_from_args, print_table, rupture_criteria_from_args, test_from_args)
 
 NAME = "reference"
 HELP = "solve the reference Piola-Hencky model along a test's path (Riks or Newton)"
@@ -17,10 +17,15 @@ def add_arguments(p):
     add_lattice_args(p)
     add_path_args(p)
     add_test_args(p)
+    add_rupture_args(p)
     p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
                    help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
-    p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm)")
-    p.add_argument("--plot", help="PNG of R-λ and the energy split")
+    p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm); with "
+                                                "rupture also NAME.events.csv and NAME.events.json")
+    p.add_argument("--plot", help="PNG of R-λ and the energy split (with rupture: the sawtooth R-u, events marked, "
+                                  "and NAME.broken.png, the sheet after the last event)")
+    p.add_argument("--animate", help="with rupture: a GIF going through every increment and event (sawtooth and "
+                                     "sheet, broken elements in red)")
 
 
 def run(args) -> int:
@@ -30,6 +35,15 @@ def run(args) -> int:
     test = test_from_args(args)
     u_max = test.travel_sign * abs(args.u_max) if test.kind == "compression" else args.u_max
     model = build_model(lat, (args.a, args.b, args.s), u_max=u_max, bending=args.bending, test=test)
+    criteria = rupture_criteria_from_args(args)
+    if args.animate and not criteria:
+        raise UserError("--animate shows a path through rupture: give --pivot-rupture or --fiber-rupture")
+    if criteria:
+        if test.kind != "bias_extension":
+            raise UserError(f"--test {test.kind} with rupture: the path through breaks is implemented for "
+                            f"bias extension only; drop --test or the rupture options")
+        from ._rupture import run_reference
+        return run_reference(args, lat, model, criteria)
     res = solve_path(model, args.points, args.method)
     res.write_csv(args.out)
     show = sorted(set([0, len(res.lam) - 1] + list(range(0, len(res.lam), max(1, len(res.lam) // 5)))))
