@@ -113,4 +113,6 @@ def test_simulator_constants_are_current_with_or_without_a_recompute(tau_s):
     m2 = copy.deepcopy(sim.m)
     mujoco.mj_setConst(m2, mujoco.MjData(m2))
     a, b = arrays(sim.m), arrays(m2)
+    # body_invweight0 is scaled on purpose (stiffer connects: SimOptions.connect_compliance)
+    np.testing.assert_array_equal(a.pop("body_invweight0"), sim.opt.connect_compliance * b.pop("body_invweight0"))
     assert all(np.array_equal(a[k], b[k]) for k in a), [k for k in a if not np.array_equal(a[k], b[k])]

@@ -28,6 +28,60 @@ def test_mujoco_matches_the_reference_on_the_specimen(name):
     assert twin_test(rep.stiffness.twin) == test
 
 
+# 60°: compression only up to −4 mm, where the 6×1 sheet is still stable (the lowest eigenvalue of the
+# reference tangent turns negative near u = −5.5 mm: the displacement-controlled path is then a saddle)
+CASES_60 = {"shear": (LoadCase("shear"), 12.0), "point_load": (LoadCase("point_load"), 12.0),
+            "compression": (LoadCase("compression", misalignment_deg=0.5), -4.0)}
+ALONG_FIBER = LoadCase("point_load", direction_deg=45.0)          # along the +45° fibers
+
+
+@pytest.mark.parametrize("name", CASES_60)
+def test_mujoco_matches_the_reference_for_60_degree_fibers_fast(name):
+    test, u_max = CASES_60[name]
+    rep = check(_twin(test, u_max, Lattice(6, 1, 13.0, 4, fiber_angle_deg=60.0)), points=10,
+                sim_options=SimOptions())
+    assert rep.passed, rep.summary()
+    assert rep.max_R_rel <= 1e-4
+
+
+def test_mujoco_matches_the_reference_for_a_point_load_along_a_fiber():
+    rep = check(_twin(ALONG_FIBER, 12.0), points=10, sim_options=SimOptions())
+    assert rep.passed, rep.summary()
+    assert rep.max_R_rel <= 1e-4
+
+
+def _model_residual_at_mujoco_state(connect_compliance):
+    """max |∂E/∂q| of the reference model (N) at MuJoCo's settled state of the last point, and max dR/R."""
+    from panto_mj.solve.reference import solve_path
+    from panto_mj.twin.calibrate import twin_to_model
+    from panto_mj.twin.quasistatic import simulate
+    model, st = twin_to_model(_twin(ALONG_FIBER, 12.0))
+    sim = simulate(st.twin, SimOptions(points=5, connect_compliance=connect_compliance))
+    assert sim.ok, sim.message
+    ev = model.evaluate(model.displacements(sim.X[-1]), sim.lam[-1], hessian=False)
+    ref = solve_path(model, points=5, method="newton")
+    return float(np.max(np.abs(ev.s))), float(np.max(np.abs(sim.R - ref.R[1:])) / abs(ref.R[-1]))
+
+
+def test_stiffer_connects_make_mujocos_settled_state_an_equilibrium_of_the_model():
+    """The cause of the old 2–5e-4 misfit: a connect's anchor, moved by its soft gap, puts the pin force
+    on a wrong lever.  With MuJoCo's own regulariser (compliance 1) the state MuJoCo calls settled
+    (its residual ≤ 1e-6 N) leaves a reference residual ~1e-4 N; scaling the regulariser by 1e-2
+    cuts that residual and the R error by more than 10×."""
+    s1, e1 = _model_residual_at_mujoco_state(1.0)
+    s2, e2 = _model_residual_at_mujoco_state(1e-2)
+    assert s1 > 3e-5 and e1 > 1e-4                       # the old failure is reproduced
+    assert s2 < s1 / 10 and e2 < e1 / 10
+    assert s2 < 1e-5 and e2 < 2e-5
+
+
+def test_connect_compliance_is_checked():
+    from panto_mj.twin.results import SimError
+    for bad in (0.0, -1.0, 2.0, float("nan")):
+        with pytest.raises(SimError, match="connect_compliance"):
+            SimOptions(connect_compliance=bad)
+
+
 def test_the_generator_writes_each_tests_grip():
     m = read_twin(_twin(LoadCase("shear"), 12.0)).m
     j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "grip_x")
@@ -47,7 +101,8 @@ def test_the_generator_writes_each_tests_grip():
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["bias_extension"])
 def test_mujoco_matches_the_reference_for_60_degree_fibers(name):
-    """(shear and point load at 60° settle ~5e-4 of max R away from the reference: open, see the report.)"""
+    """Bias extension at 60° is tension-dominated: MuJoCo needs ~6000 steps (shear, point load and
+    compression at 60° are in the fast test above)."""
     test = LoadCase(name)
     rep = check(_twin(test, 12.0, Lattice(6, 1, 13.0, 4, fiber_angle_deg=60.0)), points=10,
                 sim_options=SimOptions(max_steps=6000))

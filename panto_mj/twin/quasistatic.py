@@ -21,6 +21,16 @@ How it is made fast and exact (each measured on the shipped models):
   moved by that amount, so the *physical* gap (first body's point minus the
   second body's original anchor) goes to zero (< 1e-9 mm) while the
   constraint force is unchanged.
+* That moved anchor is also where the connect's force acts on the second
+  body, so the force f on a lever off by the shift s adds a moment s × f the
+  pin does not have: the settled state is an equilibrium of MuJoCo but not
+  of the model (measured on the specimen: 2–5e-4 of max R for a point load
+  along a fiber and shear or point load at α = 60°, anchor shifts ~0.02 mm).
+  The regulariser R ∝ ``body_invweight0`` (MuJoCo's estimate of the inverse
+  mass, huge for the tiny armature k·τ², which is why the error depended on
+  τ), so the Simulator scales ``body_invweight0`` by
+  ``SimOptions.connect_compliance`` (default 1e-2) after every
+  ``mj_setConst``: the shift and the moment error fall by that factor.
 * The reaction R is read from the constraint force on the grip's slide dof
   (``−qfrc_constraint``), not from the actuator; the servo target is
   u + R/kp so the grip sits at u.
@@ -92,6 +102,7 @@ class Simulator:
             # these dynamics (the default) already carries them, and mj_setConst costs O(nbody·nv)
             # (seconds at 60x10): recompute only when the armature changed
             mujoco.mj_setConst(m, self.d)
+        m.body_invweight0[:] *= o.connect_compliance
         self.u_max = float(o.u_max_mm if o.u_max_mm is not None else tw.meta["u_max_mm"])
         self.kp = float(m.actuator_gainprm[tw.grip_act, 0])
         C = self.C = np.asarray(tw.connects, int)
@@ -163,6 +174,7 @@ class Simulator:
             if getattr(self, "_scratch", None) is None:
                 self._scratch = mujoco.MjData(self.m)
             mujoco.mj_setConst(self.m, self._scratch)
+            self.m.body_invweight0[:] *= self.opt.connect_compliance   # stiffer connects: see the module doc
 
     def settle(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
                stall: bool = True):

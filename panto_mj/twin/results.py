@@ -55,6 +55,14 @@ class SimOptions:
     anchor_correction : bool
         Move the connect anchors by (1 + t_c/h)²·R·f after every step (removes
         the soft-constraint gap; see the module docstring).
+    connect_compliance : float
+        Factor (dimensionless, 0 < f ≤ 1) on MuJoCo's inverse-mass estimate
+        ``body_invweight0``, hence on the connects' regulariser and on their
+        settled gap (1 + t_c/h)²·R·f that the anchor correction absorbs; the
+        moved anchor puts the connect's force on a lever off by that gap, an
+        error moment the model does not have (1: MuJoCo's own value, 2–5e-4
+        of max R on the specimen under a point load along a fiber or at
+        α = 60°; 1e-2: ≤ 2e-5).
     predictor : {'secant', 'none'}
         Start each point from the secant extrapolation of the last two settled
         states (positions, anchors, R; velocities zeroed), or from the last
@@ -101,6 +109,7 @@ class SimOptions:
     min_steps: int = 1
     max_steps: int = 500
     anchor_correction: bool = True
+    connect_compliance: float = 1e-2
     predictor: str = "secant"
     constraint_timeconst_s: float = 1e-6
     solver_tolerance: float = 1e-10
@@ -116,6 +125,9 @@ class SimOptions:
     progress: bool = False
 
     def __post_init__(self):
+        if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
+            raise SimError(f"connect_compliance = {self.connect_compliance!r}: expected a factor 0 < f ≤ 1 "
+                           f"on MuJoCo's inverse-mass estimate (default 1e-2; 1 keeps MuJoCo's own)")
         if self.predictor not in ("secant", "none"):
             raise SimError(f"predictor = {self.predictor!r}: use 'secant' or 'none'")
         for k in ("timestep_s", "tau_s", "tol_N", "tau_max_s", "grip_tol_mm"):
