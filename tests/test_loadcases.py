@@ -146,6 +146,54 @@ def test_compression_passes_its_buckling_limit_point_where_newton_in_load_cannot
     assert np.max(np.abs(np.diff(ref.u_mm))) < 1.0 and ref.u_mm[-1] < ref.u_mm[int(np.argmin(ref.R))] - 5
 
 
+def test_riks_under_a_given_force_passes_the_compression_limit_point_where_newton_in_load_cannot():
+    """Load control (the travel an unknown): the arc-length method on the normal plane (C = I in Eq. 10)
+    follows the 16x1 compression path up to the peak force, turns (λ falls) and goes on to −60 mm on
+    the same path as displacement control; the paper's C = K corrector leaves the path there, and
+    Newton in the force stops at the peak or snaps away."""
+    from scipy.interpolate import CubicSpline
+    model = _compression_model()
+    ref = solve_path(model, 120, "newton")
+    F_lim = ref.R.min()
+    curve = CubicSpline(-ref.u_mm, ref.R)
+    lp = solve_load_path(model, 1.1 * F_lim, "riks", points=20, travel_limit_mm=60.0)
+    assert lp.ok, lp.message
+    assert lp.passed_limit_point and lp.u_mm[-1] <= -60.0
+    assert np.all(np.diff(lp.u_mm) < 0)                               # the travel goes on monotonically
+    # same path: displacement control (Newton in the travel) at the travels Riks found gives the same R
+    from panto_mj.solve.solvers import newton_path
+    dc = newton_path(model, lp.u_mm / model.u_max)
+    assert dc.status.value == "converged", dc.message
+    R_dc = [model.evaluate(q, l, hessian=False).R for q, l in zip(dc.u, dc.lam)]
+    np.testing.assert_allclose(lp.force_N, R_dc, atol=1e-8)
+    np.testing.assert_allclose(lp.q, np.array(dc.u), atol=1e-6)
+    peak = int(np.argmin(lp.force_N))
+    assert abs(lp.force_N[peak] / F_lim - 1) < 1e-3                   # the limit load
+    assert 0 < peak < len(lp.lam) - 1 and lp.force_N[-1] > lp.force_N[peak] + 0.01 * abs(F_lim)
+    # each point is an equilibrium of the load-controlled problem
+    prob = LoadControlled(model, 1.1 * F_lim)
+    for k in (peak - 1, peak, peak + 1, len(lp.lam) - 1):
+        z = np.append(lp.q[k], lp.u_mm[k])
+        assert np.max(np.abs(prob.residual(z, lp.lam[k]))) < 1e-8
+    # the paper's corrector (C = K) under the same force does not stay on the path past the peak
+    from panto_mj.solve.solvers import LinearSolver, riks_path
+    tr = riks_path(prob, 1.0 / 20, lam_end=1.0, max_steps=2000, linsolve=LinearSolver(),
+                   stop=lambda z, lam: abs(z[-1]) >= 60.0, constraint="tangent")
+    zt = np.array(tr.u)
+    off = np.abs(np.array(tr.lam) * prob.F - curve(np.clip(-zt[:, -1], 0, 60)))
+    assert off.max() > 1e-2 * abs(F_lim) or np.abs(zt[:, -1]).max() < 47.5
+    # Newton in the force: on the path below the peak, then stops or jumps (no continuation)
+    nt = solve_load_path(model, 1.1 * F_lim, "newton", points=22)
+    below = np.abs(nt.force_N) < abs(F_lim)
+    np.testing.assert_allclose(nt.force_N[below], curve(-nt.u_mm[below]), atol=1e-5 * abs(F_lim))
+    if nt.ok:
+        du = np.abs(np.diff(nt.u_mm))
+        first = int(np.flatnonzero(~below)[0])
+        assert du[first - 1] > 5 * np.median(du[: first - 1])
+    else:
+        assert np.abs(nt.force_N).max() <= abs(lp.force_N[peak]) * (1 + 1e-6)   # stopped at the peak
+
+
 def test_without_misalignment_the_perfect_sheet_has_no_limit_point_on_its_symmetric_path():
     model = build_model(Lattice(16, 1, 13.0, 2), eq16(1700, 0.4, Lattice(16, 1, 13.0, 2)), u_max=-60.0,
                         test=LoadCase("compression"))

@@ -35,12 +35,14 @@ class VonMisesTruss:
         return self.residual(u, lam), np.array([[dk]]), np.array([-self.P0])
 
 
-def test_arc_length_passes_the_limit_point_of_the_von_mises_truss():
+@pytest.mark.parametrize("constraint", ["tangent", "normal"])
+def test_arc_length_passes_the_limit_point_of_the_von_mises_truss(constraint):
     tr = VonMisesTruss()
     vs = np.linspace(0, tr.h, 2000)             # the limit point lies before v = h
     Pmax = tr.load(vs).max()
     v_lim = vs[np.argmax(tr.load(vs))]
-    trace = riks_path(tr, dlam0=0.05 * Pmax, max_steps=400, stop=lambda u, lam: u[0] > 2.2 * tr.h)
+    trace = riks_path(tr, dlam0=0.05 * Pmax, max_steps=400, stop=lambda u, lam: u[0] > 2.2 * tr.h,
+                      constraint=constraint)
     assert trace.status is Status.CONVERGED
     v = np.array([u[0] for u in trace.u])
     lam = np.array(trace.lam)

@@ -115,7 +115,7 @@ def solve_load_path(model: Model, force_N: float, method: str = "riks", points: 
     else:
         stop = None if travel_limit_mm is None else (lambda z, lam: abs(z[-1]) >= travel_limit_mm)
         tr = riks_path(prob, 1.0 / points, lam_end=1.0, max_steps=max_steps, opts=opts, stop=stop,
-                       linsolve=LinearSolver())
+                       linsolve=LinearSolver(), constraint="normal")
     lam = np.array(tr.lam)
     Z = np.array(tr.u).reshape(len(lam), prob.n)
     return LoadPath(lam=lam, force_N=lam * prob.F, u_mm=Z[:, -1] if len(lam) else np.zeros(0),

@@ -250,7 +250,7 @@ def _step_factor(n_needed, opts):
 
 
 def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
-              opts=NewtonOptions(), stop=None, linsolve=None):
+              opts=NewtonOptions(), stop=None, linsolve=None, constraint="tangent"):
     """Riks-type arc-length continuation with the orthogonal corrector (Eqs. 8–15).
 
     The extrapolation (Δλ, Δu) is Eq. 14 with the step factor m of Eq. 15
@@ -269,7 +269,20 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
     stop : callable, optional
         ``stop(u, lam) -> bool``: stop the continuation after a point (e.g. a
         displacement limit in load control).
+    constraint : {'tangent', 'normal'}
+        C of Eq. 10.  'tangent': C = K, the paper's choice (above).  'normal':
+        C = I, γ = 0 — the corrections stay on the plane through the
+        extrapolated point normal to Δu (Riks' normal plane), solved bordered
+        from one factorisation of K: a = K⁻¹s, b = K⁻¹∂s/∂λ,
+        λ̇ = −Δuᵀa / Δuᵀb, u̇ = −a − b·λ̇.  With C = K the constraint
+        Δuᵀ K u̇ = 0 degenerates at a limit point of λ (Δu tends to K's null
+        vector, Δuᵀ K → 0) and the corrector wanders off; the normal plane
+        stays regular there, so this is the choice under a given force.  A
+        step whose corrector lands farther from the extrapolation than the
+        step itself is long (another branch) is cut like a failed one.
     """
+    if constraint not in ("tangent", "normal"):
+        raise ValueError(f"constraint = {constraint!r}: use 'tangent' (C = K, Eq. 10) or 'normal' (C = I)")
     u = np.zeros(problem.n) if u0 is None else np.array(u0, float)
     linsolve = linsolve or LinearSolver()
     tr = Trace()
@@ -296,7 +309,8 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
         if lam_end is not None and (lam - lam_end) * (lam + dl_p - lam_end) < 0:
             f = (lam_end - lam) / dl_p
             dl_p, du_p = dl_p * f, du_p * f
-        res = _riks_correct(problem, u, lam, du_p, dl_p, opts, linsolve)
+        res = (_riks_correct(problem, u, lam, du_p, dl_p, opts, linsolve) if constraint == "tangent"
+               else _riks_correct_normal(problem, u, lam, du_p, dl_p, opts, linsolve))
         if res is None:
             scale *= 0.5
             if abs(dl_p) * 0.5 < opts.min_step and np.max(np.abs(du_p)) * 0.5 < opts.min_step:
@@ -345,5 +359,41 @@ def _riks_correct(problem, u1, lam1, du_p, dl_p, opts, linsolve=factorize):
         except (RuntimeError, np.linalg.LinAlgError):
             return None
         u = u - solve(problem.residual(u, lam + lam_dot))                         # Eq. 9
+        lam = lam + lam_dot
+    return None
+
+
+def _riks_correct_normal(problem, u1, lam1, du_p, dl_p, opts, linsolve=factorize):
+    """Corrector on the normal plane Δuᵀ(u − u1 − Δu) = 0 (Eq. 10 with C = I, γ = 0), bordered solve.
+
+    Returns None (the caller cuts the step) when the loops do not converge, the
+    tangent is singular, or the point found lies farther from the
+    extrapolation than |Δu| (a jump to another branch, not a correction).
+    """
+    u, lam = u1 + du_p, lam1 + dl_p
+    u_p = u.copy()
+    reach = float(np.linalg.norm(du_p))
+    for it in range(opts.max_iter + 1):
+        s, K, d = problem.linearize(u, lam)
+        r = _norm(s)
+        if not np.isfinite(r):
+            return None
+        if r <= opts.ftol:
+            if np.linalg.norm(u - u_p) > reach:
+                return None
+            return u, lam, it, r
+        if it == opts.max_iter:
+            return None
+        ds = _dsdl(problem, u, lam, d, s)
+        try:
+            solve = linsolve(K)
+        except (RuntimeError, np.linalg.LinAlgError):
+            return None
+        a, b = solve(s), solve(ds)
+        den = du_p @ b
+        if den == 0 or not np.isfinite(den):
+            return None
+        lam_dot = -(du_p @ a) / den                                              # Eqs. 9–10, C = I
+        u = u - a - b * lam_dot
         lam = lam + lam_dot
     return None
