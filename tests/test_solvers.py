@@ -118,3 +118,9 @@ def test_blas_is_limited_to_one_thread_after_import():
     from threadpoolctl import threadpool_info
     blas = [p for p in threadpool_info() if p.get("user_api") == "blas"]
     assert blas and all(p["num_threads"] == 1 for p in blas)
+
+
+def test_an_unknown_arc_length_constraint_is_refused_with_the_choices():
+    from panto_mj.errors import InputError
+    with pytest.raises(InputError, match="tangent.*normal"):
+        riks_path(VonMisesTruss(), dlam0=0.1, max_steps=2, constraint="spherical")

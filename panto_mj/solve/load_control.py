@@ -10,7 +10,10 @@ with the tangent [[K, ∂s/∂u], [∂R/∂q, ∂R/∂u]] (Eq. 6 bordered by the
 ∂R/∂q = (∂s/∂u)ᵀ by symmetry of the Hessian) and ∂/∂λ = (0, −F).  Newton in
 load (Eq. 7 with λ the force factor) fails at a limit point of R(u), where
 the bordered tangent is singular and no equilibrium exists beyond; the
-arc-length method (Eqs. 8–15) passes it: λ turns back while u goes on.  This
+arc-length method (Eqs. 8–15) passes it: λ turns back while u goes on —
+with its corrections on the plane normal to the step (C = I in Eq. 10,
+``riks_path(..., constraint="normal")``), since the paper's C = K
+degenerates at the limit point (Δu → K's null vector, Δuᵀ K → 0).  This
 is the reason the paper uses Riks (§2.2), shown on the compression test.
 """
 from __future__ import annotations

@@ -23,6 +23,8 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spl
 
+from ..errors import InputError
+
 __all__ = ["Status", "Step", "Trace", "NewtonOptions", "NewtonResult", "newton", "newton_path", "riks_path",
            "factorize", "LinearSolver"]
 
@@ -282,7 +284,7 @@ def riks_path(problem, dlam0, lam_end=None, max_steps=1000, u0=None, lam0=0.0,
         step itself is long (another branch) is cut like a failed one.
     """
     if constraint not in ("tangent", "normal"):
-        raise ValueError(f"constraint = {constraint!r}: use 'tangent' (C = K, Eq. 10) or 'normal' (C = I)")
+        raise InputError(f"constraint = {constraint!r}: use 'tangent' (C = K, Eq. 10) or 'normal' (C = I)")
     u = np.zeros(problem.n) if u0 is None else np.array(u0, float)
     linsolve = linsolve or LinearSolver()
     tr = Trace()
