@@ -10,7 +10,10 @@ with the tangent [[K, ∂s/∂u], [∂R/∂q, ∂R/∂u]] (Eq. 6 bordered by the
 ∂R/∂q = (∂s/∂u)ᵀ by symmetry of the Hessian) and ∂/∂λ = (0, −F).  Newton in
 load (Eq. 7 with λ the force factor) fails at a limit point of R(u), where
 the bordered tangent is singular and no equilibrium exists beyond; the
-arc-length method (Eqs. 8–15) passes it: λ turns back while u goes on.  This
+arc-length method (Eqs. 8–15) passes it: λ turns back while u goes on —
+with its corrections on the plane normal to the step (C = I in Eq. 10,
+``riks_path(..., constraint="normal")``), since the paper's C = K
+degenerates at the limit point (Δu → K's null vector, Δuᵀ K → 0).  This
 is the reason the paper uses Riks (§2.2), shown on the compression test.
 """
 from __future__ import annotations
@@ -115,7 +118,7 @@ def solve_load_path(model: Model, force_N: float, method: str = "riks", points: 
     else:
         stop = None if travel_limit_mm is None else (lambda z, lam: abs(z[-1]) >= travel_limit_mm)
         tr = riks_path(prob, 1.0 / points, lam_end=1.0, max_steps=max_steps, opts=opts, stop=stop,
-                       linsolve=LinearSolver())
+                       linsolve=LinearSolver(), constraint="normal")
     lam = np.array(tr.lam)
     Z = np.array(tr.u).reshape(len(lam), prob.n)
     return LoadPath(lam=lam, force_N=lam * prob.F, u_mm=Z[:, -1] if len(lam) else np.zeros(0),
