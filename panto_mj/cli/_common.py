@@ -111,9 +111,8 @@ def add_rupture_args(p):
                    help="location tolerance of a break in u, mm (default 1e-3)")
 
 
-def rupture_criteria_from_args(args) -> list:
-    """The PivotRupture/FiberRupture criteria the rupture options ask for (empty: no rupture)."""
-    from ..model.rupture import FiberRupture, PivotRupture
+def read_thresholds(args):
+    """The per-element thresholds of ``--thresholds FILE.json`` ({"pivots": [...], "links": [...]}), or None."""
     per = None
     if (args.distribution == "per_element") != (args.thresholds is not None):
         raise UserError("--distribution per_element and --thresholds FILE.json go together")
@@ -125,6 +124,15 @@ def rupture_criteria_from_args(args) -> list:
             raise UserError(f"--thresholds {args.thresholds}: cannot read it as JSON ({exc})") from None
         if not isinstance(per, dict) or not set(per) <= {"pivots", "links"}:
             raise UserError(f"--thresholds {args.thresholds}: expected {{\"pivots\": [...], \"links\": [...]}}")
+    return per
+
+
+def rupture_criteria_from_args(args, per=None) -> list:
+    """The PivotRupture/FiberRupture criteria the rupture options ask for (empty: no rupture);
+    ``per`` (the thresholds file's content) instead of reading ``--thresholds``."""
+    from ..model.rupture import FiberRupture, PivotRupture
+    if per is None:
+        per = read_thresholds(args)
     out = []
     for k, (which, cls) in enumerate((("pivot", PivotRupture), ("fiber", FiberRupture))):
         crit, thr = getattr(args, f"{which}_rupture"), getattr(args, f"{which}_threshold")

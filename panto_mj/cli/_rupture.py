@@ -34,6 +34,64 @@ def write_events(events, curve, meta):
     return out
 
 
+# the options of `panto-mj reference` that fix a path through rupture (stored in NAME.events.json)
+REBUILD_KEYS = ("a", "b", "s", "nx", "ny", "pitch", "subdivisions", "fiber_angle", "u_max", "points", "bending",
+                "pivot_rupture", "pivot_threshold", "fiber_rupture", "fiber_threshold", "distribution",
+                "thresholds", "weibull_modulus", "seed", "event_tol")
+
+
+def rebuild_record(args) -> dict:
+    """What re-solves the same path: the options of REBUILD_KEYS and the per-element thresholds inline."""
+    from ._common import read_thresholds
+    out = {k: getattr(args, k, None) for k in REBUILD_KEYS}
+    out["thresholds_values"] = read_thresholds(args)
+    return out
+
+
+def rupture_source(curve):
+    """The events JSON beside a curve ``NAME.csv`` written by ``panto-mj reference`` through rupture
+    (it holds the options that re-solve the path), or None when the file is not such a curve."""
+    import json
+    from pathlib import Path
+    p = Path(events_path(curve, "json"))
+    if not p.exists():
+        return None
+    try:
+        d = json.loads(p.read_text())
+    except (OSError, ValueError) as exc:
+        raise UserError(f"{p}: cannot read the rupture events ({exc})") from None
+    if not isinstance(d, dict) or not isinstance(d.get("rebuild"), dict):
+        raise UserError(f"{p}: no 'rebuild' record (written by an older panto-mj reference, or by simulate); "
+                        f"run panto-mj reference --pivot-rupture/--fiber-rupture ... --out {curve} again")
+    return d
+
+
+def rupture_path_from_record(d, progress=None):
+    """Re-solve the path through rupture that ``panto-mj reference`` wrote (its events JSON ``d``); the
+    events must come out as recorded (same u within 10 tolerances, same elements)."""
+    from argparse import Namespace
+
+    from ..model.assembly import build_model
+    from ._common import lattice_from_args, rupture_criteria_from_args
+    rb = d["rebuild"]
+    missing = [k for k in REBUILD_KEYS if k not in rb]
+    if missing:
+        raise UserError(f"the rupture events' rebuild record lacks {', '.join(missing)}")
+    args = Namespace(**{k: rb[k] for k in REBUILD_KEYS})
+    lat = lattice_from_args(args)
+    model = build_model(lat, (args.a, args.b, args.s), u_max=args.u_max, bending=args.bending)
+    model = with_rupture(model, *rupture_criteria_from_args(args, rb.get("thresholds_values")))
+    res = solve_rupture_path(model, args.points, options=RuptureOptions(tol_mm=args.event_tol), progress=progress)
+    want = d.get("events", [])
+    same = len(res.events) == len(want) and all(
+        [e["kind"] + str(e["index"]) for e in ev.elements] == [x["kind"] + str(x["index"]) for x in w["elements"]]
+        and abs(ev.u_mm - w["u_mm"]) <= 10 * args.event_tol for ev, w in zip(res.events, want))
+    if not same:
+        raise UserError(f"re-solving the path gave other events than the file ({len(res.events)} vs {len(want)}): "
+                        f"was the curve written by another panto_mj version?")
+    return res
+
+
 def run_reference(args, lat, model, criteria) -> int:
     model = with_rupture(model, *criteria)
     ropts = RuptureOptions(tol_mm=args.event_tol)
@@ -45,7 +103,7 @@ def run_reference(args, lat, model, criteria) -> int:
     print_events(res.events)
     print(f"wrote {args.out}")
     meta = {"specimen": lat.spec(), "criteria": labels, "tol_mm": args.event_tol,
-            "status": res.status.value, "message": res.message}
+            "status": res.status.value, "message": res.message, "rebuild": rebuild_record(args)}
     for p in write_events(res.events, args.out, meta):
         print(f"wrote {p}")
     if args.plot:

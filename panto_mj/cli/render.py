@@ -14,8 +14,10 @@ ORDER = 40
 
 
 def add_arguments(p):
-    p.add_argument("source", help="model.xml (a MuJoCo twin from panto-mj, simulated first) or a recording "
-                                  "NAME.csv / NAME.json")
+    p.add_argument("source", help="model.xml (a MuJoCo twin from panto-mj, simulated first), a recording "
+                                  "NAME.csv / NAME.json, or a curve NAME.csv of panto-mj reference through "
+                                  "rupture (NAME.events.json beside it: re-solved, a frame before and after "
+                                  "every event, the montage one panel per event)")
     p.add_argument("--out", required=True, help="output folder (frames, montage.png, history.gif|mp4)")
     p.add_argument("--frames", type=int, default=50,
                    help="number of frames (λ from 0 to 1; for a recording, samples evenly spaced); default 50")
@@ -84,6 +86,21 @@ def _stiffness(args, source):
     return None
 
 
+def _rupture_path(args, src):
+    """A curve NAME.csv of ``panto-mj reference`` through rupture (NAME.events.json beside it), re-solved."""
+    from ._rupture import rupture_path_from_record, rupture_source
+    d = rupture_source(src)
+    if d is None:
+        return None
+    if any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit:
+        raise UserError("--a/--b/--s, --params and --fit are for recordings; a path through rupture carries "
+                        "its own stiffnesses (in NAME.events.json)")
+    if not args.quiet:
+        print(f"re-solving the path through rupture of {src} ({len(d.get('events', []))} events) ...",
+              file=sys.stderr, flush=True)
+    return rupture_path_from_record(d)
+
+
 def run(args) -> int:
     from ..viz.render import RenderError, Style, render_history
     size = _parse_size(args.size)
@@ -94,7 +111,10 @@ def run(args) -> int:
     if not src.lstrip().startswith("<") and not Path(src).exists() and not Path(src).with_suffix(".csv").exists():
         raise UserError(f"{src}: no such file; give a model.xml or a recording NAME.csv")
     is_model = Path(src).suffix.lower() == ".xml"
-    st = None if is_model else _stiffness(args, src)
+    rupture = None if is_model or src.lstrip().startswith("<") else _rupture_path(args, src)
+    if rupture is not None:
+        src = rupture
+    st = None if is_model or rupture is not None else _stiffness(args, src)
     if is_model and (any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit):
         raise UserError("--a/--b/--s, --params and --fit are for recordings; a model.xml carries its own stiffnesses")
     import matplotlib

@@ -84,11 +84,19 @@ class RuptureOptions:
 
 @dataclass
 class RupturePath(PathResult):
-    """A :class:`~panto_mj.solve.reference.PathResult` with ``events`` and a tag per row
-    ('step', 'before' or 'after' an event)."""
+    """A :class:`~panto_mj.solve.reference.PathResult` with ``events``, a tag per row
+    ('step', 'before' or 'after' an event) and every row's link energies (N·mm) on the model
+    as broken at that row (``model`` is the final one: its broken springs are zero at every row)."""
 
     events: list = field(default_factory=list)
     tags: list = field(default_factory=list)
+    row_link_energy: np.ndarray | None = None
+
+    def link_energy(self, k: int) -> np.ndarray:
+        """Strain energy per link at row k, N·mm, with the springs intact at that row."""
+        if self.row_link_energy is not None:
+            return self.row_link_energy[k]
+        return super().link_energy(k)
 
 
 class _Run:
@@ -285,9 +293,10 @@ def solve_rupture_path(model, points: int = 20, lam_end: float = 1.0, lams=None,
 def _result(run, status, message) -> RupturePath:
     final = run.M
     lams = np.array([r[0] for r in run.rows])
-    Xs, split, R = [], [], []
+    Xs, split, R, EL = [], [], [], []
     for lam, M, q, *_ in run.rows:
         ev = M.evaluate(q, lam, hessian=False)
+        EL.append(M.link_energy(q, lam))
         R.append(ev.R)
         split.append(ev.split)
         Xs.append(extend_positions(M.positions(q, lam), M, final))
@@ -299,4 +308,4 @@ def _result(run, status, message) -> RupturePath:
         q=np.array([final.displacements(x) for x in X]), iterations=np.array([r[3] for r in run.rows], int),
         residual=np.array([r[4] for r in run.rows]), status=status, message=message, method="newton-rupture",
         trace=None, model=final, extra={k: col(k) for k in kinds}, events=run.events,
-        tags=[r[5] for r in run.rows])
+        tags=[r[5] for r in run.rows], row_link_energy=np.array(EL))

@@ -78,7 +78,7 @@ def render_montage(history: History, width: int = 1280, style: Style = Style(), 
             lab = f"({chr(ord('a') + k % 26)})  " + _caption(history, k)
             dr.text((m, y + lab_h // 2), lab, fill=(25, 25, 25), font=_font(max(10, int(24 * scale))), anchor="lm")
             y += lab_h
-            pane = r.render(history.X[k], history.density[k], (pw, ph))
+            pane = r.render(history.X[k], history.density[k], (pw, ph), **history.draw_args(k))
             img.paste(Image.fromarray(pane), (m, y))
             y += ph + int(10 * scale)
         _draw_colorbar(img, (width - bar_w + int(6 * scale), title_h + lab_h, width - m, y - int(10 * scale)),

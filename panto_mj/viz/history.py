@@ -46,6 +46,16 @@ class History:
     link_energy_Nmm : (n, links) strain energy of every lattice link, N·mm.
     source : str
         One line saying where the states come from (drawn under the caption).
+    pairs : (links, 2) int, optional
+        Points each link joins (default: the lattice's ``links``); a broken pivot's
+        −45° fiber is joined to its own layer point, so the two layers can part.
+    broken_links : (n, links) bool, optional
+        Links broken at each state (drawn in ``Style.broken_rgb``).
+    broken_pivots : (n, n_main) int, optional
+        At each state, the point of the −45° layer of every broken pivot (−1: intact);
+        a broken pivot has no cylinder, each layer point gets a ``Style.broken_rgb`` ring.
+    notes : list of str, optional
+        One note per state, appended to its caption (e.g. "after event 2").
     """
 
     lattice: Lattice
@@ -56,6 +66,10 @@ class History:
     link_energy_Nmm: np.ndarray
     source: str = ""
     meta: dict = field(default_factory=dict)
+    pairs: np.ndarray | None = None
+    broken_links: np.ndarray | None = None
+    broken_pivots: np.ndarray | None = None
+    notes: list | None = None
 
     def __len__(self) -> int:
         return len(self.lam)
@@ -68,8 +82,19 @@ class History:
     def take(self, idx) -> "History":
         """The states ``idx`` (indices) as a new History."""
         idx = np.asarray(idx, int)
+        pick = lambda a: None if a is None else a[idx]  # noqa: E731
         return replace(self, X=self.X[idx], lam=self.lam[idx], u_mm=self.u_mm[idx], R_N=self.R_N[idx],
-                       link_energy_Nmm=self.link_energy_Nmm[idx])
+                       link_energy_Nmm=self.link_energy_Nmm[idx], broken_links=pick(self.broken_links),
+                       broken_pivots=pick(self.broken_pivots),
+                       notes=None if self.notes is None else [self.notes[i] for i in idx])
+
+    def draw_args(self, k: int) -> dict:
+        """Keyword arguments of :meth:`LatticeRenderer.render` for the broken elements of state k."""
+        if self.broken_links is None and self.broken_pivots is None:
+            return {}
+        return {"pairs": self.pairs,
+                "broken_links": None if self.broken_links is None else self.broken_links[k],
+                "broken_pivots": None if self.broken_pivots is None else self.broken_pivots[k]}
 
     def nearest(self, lam: float) -> int:
         """Index of the first state whose λ is closest to ``lam``."""

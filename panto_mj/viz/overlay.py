@@ -87,7 +87,8 @@ def _caption(h: History, k: int) -> str:
     z = lambda v, d: round(float(v), d) + 0.0  # noqa: E731
     R = h.R_N[k]
     rtxt = f"R = {z(R, 4):.4f} N" if np.isfinite(R) else "R = n/a"
-    return f"λ = {z(h.lam[k], 3):.3f}     u = {z(h.u_mm[k], 2):.2f} mm     {rtxt}"
+    note = f"     {h.notes[k]}" if h.notes is not None and h.notes[k] else ""
+    return f"λ = {z(h.lam[k], 3):.3f}     u = {z(h.u_mm[k], 2):.2f} mm     {rtxt}{note}"
 
 
 def _layout(w: int, h: int):
@@ -112,7 +113,8 @@ def _compose_frame(renderer: LatticeRenderer, h: History, k: int, size) -> np.nd
     w, hh = size
     scale, cap_h, plot, bar = _layout(w, hh)
     vw, vh = renderer.fit((plot[2] - plot[0], plot[3] - plot[1]))
-    pane = renderer.render(h.X[k], h.density[k], (vw, vh))  # only the world box: fewer pixels to shade
+    # only the world box: fewer pixels to shade
+    pane = renderer.render(h.X[k], h.density[k], (vw, vh), **h.draw_args(k))
     img = Image.new("RGB", (w, hh), tuple(int(round(255 * c)) for c in renderer.style.background))
     img.paste(Image.fromarray(pane), ((plot[0] + plot[2] - vw) // 2, (plot[1] + plot[3] - vh) // 2))
     dr = ImageDraw.Draw(img)

@@ -30,6 +30,7 @@ from .history import (BEST_FIT, DEFAULT_LAMBDAS, History, history_from_model,
                       history_from_path, history_from_recording, history_from_simulation,
                       load_history, recording_stiffness)
 from .overlay import DENSITY_UNIT, _compose_frame, _montage_panel, _plot_size  # noqa: F401
+from .rupture_history import rupture_histories
 from .scene import LatticeRenderer, Style, _bounds
 
 __all__ = ["RenderError", "Style", "History", "LatticeRenderer", "history_from_path",
@@ -47,8 +48,11 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
 
     Parameters
     ----------
-    source : PathResult | SimResult | Recording | History | path
-        See :func:`load_history` (a path is ``model.xml`` or a recording).
+    source : PathResult | RupturePath | SimResult | Recording | History | path
+        See :func:`load_history` (a path is ``model.xml`` or a recording); a
+        :class:`~panto_mj.solve.rupture_path.RupturePath` goes through
+        :func:`~panto_mj.viz.rupture_history.rupture_histories` (broken elements drawn,
+        frames before and after every event, the montage one panel per event).
     outdir : path
         Folder (created).
     frames : int
@@ -92,7 +96,11 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
     if fmt == "mp4":
         _check_mp4()
     t0 = time.perf_counter()
-    hist, mont = load_history(source, frames, lambdas, stiffness, u_max, progress, stiffness_from)
+    from ..solve.rupture_path import RupturePath
+    if isinstance(source, RupturePath):   # every event before and after its drop, one montage panel per event
+        hist, mont = rupture_histories(source, frames, lambdas)
+    else:
+        hist, mont = load_history(source, frames, lambdas, stiffness, u_max, progress, stiffness_from)
     t1 = time.perf_counter()
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)

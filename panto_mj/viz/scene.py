@@ -39,6 +39,9 @@ class Style:
         Unlit colours (rendered pixel = colour-map colour); for checking colours.
     background, pivot_rgb, grip_rgb, ghost_rgb : tuple
         Colours of the background, pivots, grips and ghost.
+    broken_rgb : tuple
+        Colour of broken links (drawn thin) and of the rings on a broken pivot's two layer
+        points; magenta is in none of the usual colour maps.
     """
 
     cmap: str = "turbo"
@@ -51,6 +54,7 @@ class Style:
     pivot_rgb: tuple = (0.18, 0.18, 0.2)
     grip_rgb: tuple = (0.52, 0.55, 0.6)
     ghost_rgb: tuple = (0.86, 0.87, 0.89)
+    broken_rgb: tuple = (1.0, 0.0, 1.0)
 
 
 def _bounds(lattice: Lattice, X, style: Style) -> tuple:
@@ -137,7 +141,7 @@ class LatticeRenderer:
         self.cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
         self.cam.fixedcamid = 0
         nl = len(self.lattice.links)
-        self.scene = mujoco.MjvScene(self.m, maxgeom=2 * nl + len(self.lattice.pivots) + 16)
+        self.scene = mujoco.MjvScene(self.m, maxgeom=2 * nl + 2 * len(self.lattice.pivots) + 16)
         tried, errors = [], []
         for name in _candidates():
             tried.append(name)
@@ -236,12 +240,18 @@ class LatticeRenderer:
         mj.mjv_connector(g, mj.mjtGeom.mjGEOM_CAPSULE, radius, np.array([a[0], a[1], z]),
                          np.array([b[0], b[1], z]))
 
-    def render(self, X, density, view=None, box=None) -> np.ndarray:
+    def render(self, X, density, view=None, box=None, pairs=None, broken_links=None,
+               broken_pivots=None) -> np.ndarray:
         """Draw the lattice at points X (points, 2) mm with links coloured by ``density`` (N·mm/mm).
 
         ``view`` (w, h) is the image size (default the full buffer); ``box``
         (x0, y0, x1, y1) the pixel box the world bounds are fitted into
-        (default the whole view).  Returns (h, w, 3) uint8.
+        (default the whole view).  Through rupture: ``pairs`` (links, 2) are
+        the points each link joins (default the lattice's links), ``broken_links``
+        (links,) bool the links drawn thin in ``Style.broken_rgb``, and
+        ``broken_pivots`` (n_main,) int the −45° layer point of each broken
+        pivot (−1: intact): no cylinder there, a ring on each layer point.
+        Returns (h, w, 3) uint8.
         """
         if self._con is None:
             self.open()
@@ -256,7 +266,8 @@ class LatticeRenderer:
         mj.mj_camlight(self.m, self.d)
         mj.mjv_updateScene(self.m, self.d, self.opt, None, self.cam, mj.mjtCatBit.mjCAT_ALL.value, self.scene)
         self.scene.ngeom = 0
-        X = np.asarray(X, float)[: lat.n_nodes]
+        X = np.asarray(X, float)
+        X = X if pairs is not None else X[: lat.n_nodes]
         x0, x1, y0, y1 = self.bounds
         big = 10 * max(x1 - x0, y1 - y0)
         self._geom(mj.mjtGeom.mjGEOM_BOX, [big, big, 0.05], [cx, cy, -st.layer_gap_mm - 3 * st.beam_mm],
@@ -269,12 +280,24 @@ class LatticeRenderer:
                 self._capsule(lat.X0[i], lat.X0[j], -st.layer_gap_mm - 2 * st.beam_mm, 0.3 * r, ghost,
                               specular=0.0, emission=1.0 if st.flat else 3.0)
         rgb = self.colors(density)
-        for k, (i, j) in enumerate(L):
-            self._capsule(X[i], X[j], self.link_z[k], r, rgb[k])
+        P = L if pairs is None else np.asarray(pairs, int)
+        cut = np.zeros(len(L), bool) if broken_links is None else np.asarray(broken_links, bool)
+        for k, (i, j) in enumerate(P):
+            if cut[k]:
+                self._capsule(X[i], X[j], self.link_z[k], 0.45 * r, st.broken_rgb, specular=0.0, emission=0.6)
+            else:
+                self._capsule(X[i], X[j], self.link_z[k], r, rgb[k])
         hh = st.layer_gap_mm / 2 + r + 0.05
+        split = np.full(lat.n_main, -1) if broken_pivots is None else np.asarray(broken_pivots, int)
         for p in lat.pivots:
-            self._geom(mj.mjtGeom.mjGEOM_CYLINDER, [st.pivot_mm / 2, hh, 0], [X[p, 0], X[p, 1], 0.0],
-                       st.pivot_rgb, specular=0.2)
+            if split[p] < 0:
+                self._geom(mj.mjtGeom.mjGEOM_CYLINDER, [st.pivot_mm / 2, hh, 0], [X[p, 0], X[p, 1], 0.0],
+                           st.pivot_rgb, specular=0.2)
+                continue
+            # broken: the +45° layer keeps point p (top), the −45° layer has its own point (bottom)
+            for q, z in ((p, st.layer_gap_mm / 2), (split[p], -st.layer_gap_mm / 2)):
+                self._geom(mj.mjtGeom.mjGEOM_CYLINDER, [0.75 * st.pivot_mm, 0.05, 0],
+                           [X[q, 0], X[q, 1], z + r + 0.1], st.broken_rgb, specular=0.0, emission=0.6)
         for grip in (lat.left_grip, lat.right_grip):
             if len(grip) == 0:      # a point load has no right grip
                 continue

@@ -1,0 +1,125 @@
+"""Rendering through rupture: broken elements are drawn (a gap, a distinct colour) and the frames go
+through every event; `panto-mj render` of a curve written by `panto-mj reference` through rupture."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from panto_mj.cli.main import main
+from panto_mj.model.assembly import build_model
+from panto_mj.model.lattice import Lattice
+from panto_mj.model.rupture import FiberRupture, PivotRupture, with_rupture
+from panto_mj.solve.rupture_path import solve_rupture_path
+from panto_mj.viz.render import RenderError, Style
+from panto_mj.viz.rupture_history import history_from_rupture, rupture_histories
+from panto_mj.viz.scene import LatticeRenderer, _bounds
+
+SIZE = (480, 320)
+STYLE = Style(flat=True, ghost=False)         # unlit: a pixel is its geom's colour
+
+
+def _path(criterion, subdivisions):
+    lat = Lattice(2, 1, 10.0, subdivisions)
+    m = with_rupture(build_model(lat, (5.0, 0.5, 3.0), u_max=10.0), criterion)
+    res = solve_rupture_path(m, 5)
+    assert len(res.events) == 1
+    return res
+
+
+def _specimen_path(u_max=40.0):
+    """The specimen with Weibull pivots (seed 1): pivots 5, 7, 8 break, the sheet separates."""
+    m = with_rupture(build_model(Lattice(6, 1, 13.0, 4), (6.5, 2.0, 2.2), u_max=u_max),
+                     PivotRupture("angle", threshold=0.55, distribution="weibull", modulus=6, seed=1))
+    return solve_rupture_path(m, 40)
+
+
+def _magenta(img):
+    """(rows, cols) of pixels in Style.broken_rgb (magenta: in no colour map of the links)."""
+    img = img.astype(int)
+    return np.argwhere((img[..., 0] > 200) & (img[..., 1] < 80) & (img[..., 2] > 200))
+
+
+def _render_pair(res):
+    h = history_from_rupture(res)
+    ev = res.events[0]
+    try:
+        r = LatticeRenderer(h.lattice, _bounds(h.lattice, h.X, STYLE), SIZE, float(h.density.max()), STYLE)
+        with r:
+            imgs = [r.render(h.X[k], h.density[k], SIZE, **h.draw_args(k)) for k in (ev.row_before, ev.row_after)]
+    except RenderError as exc:  # pragma: no cover - a machine without any OpenGL backend
+        pytest.skip(str(exc))
+    return h, r, ev, imgs
+
+
+def test_broken_pivot_drawn_apart_in_the_broken_colour():
+    h, r, ev, (before, after) = _render_pair(_specimen_path())
+    c = ev.elements[0]["node"] - 1                            # main node of the broken pivot
+    layer = int(h.broken_pivots[ev.row_after, c])
+    assert layer >= h.lattice.n_nodes and h.broken_pivots[ev.row_before, c] == -1
+    gap = np.linalg.norm(h.X[ev.row_after, layer] - h.X[ev.row_after, c])
+    assert gap > 0.5                                          # mm: the two fiber layers have parted
+    assert len(_magenta(before)) == 0
+    px = _magenta(after)
+    assert len(px) > 50
+    # the broken colour sits on the two layer points, not elsewhere
+    rings = r.to_pixel(h.X[ev.row_after, [c, layer]], SIZE)[:, ::-1]          # (row, col)
+    dist = np.min(np.linalg.norm(px[:, None, :] - rings[None], axis=-1), axis=1)
+    scale = r.frame_camera(SIZE)[0]                           # px/mm
+    assert dist.max() < 1.2 * STYLE.pivot_mm * scale
+    assert all(np.min(np.linalg.norm(px - p, axis=1)) < 2 for p in rings)
+    assert np.abs(after.astype(int) - before.astype(int)).sum(-1)[tuple(rings.round().astype(int).T)].min() > 100
+
+
+def test_broken_link_drawn_in_the_broken_colour_where_it_is():
+    res = _path(FiberRupture("strain", threshold=0.1), 2)
+    h, r, ev, (before, after) = _render_pair(res)
+    broken = np.flatnonzero(h.broken_links[ev.row_after])
+    assert sorted(broken) == sorted(e["index"] for e in ev.elements) and not h.broken_links[ev.row_before].any()
+    assert len(_magenta(before)) == 0
+    px = _magenta(after)
+    assert len(px) > 20
+    mid = r.to_pixel(h.X[ev.row_after][h.pairs[broken]].mean(axis=1), SIZE)[:, ::-1]
+    assert all(np.min(np.linalg.norm(px - p, axis=1)) < 2 for p in mid)        # on each broken link
+
+
+def test_frames_hold_every_event_and_the_montage_one_panel_per_event():
+    res = _specimen_path()
+    assert len(res.events) >= 2
+    frames, mont = rupture_histories(res, frames=6)
+    rows = [k for ev in res.events for k in (ev.row_before, ev.row_after)]
+    at = lambda h, k: np.isclose(h.u_mm, res.u_mm[k]) & np.isclose(h.R_N, res.R[k])  # noqa: E731
+    assert all(at(frames, k).any() for k in rows)            # before and after every drop
+    assert len(frames) == max(6, len(rows) + 2) and np.all(np.diff(frames.u_mm) >= 0)
+    assert len(mont) == len(res.events)
+    assert [n.split(":")[0] for n in mont.notes] == [f"after event {ev.index}" for ev in res.events]
+    # energies per row are those of the model as broken at that row: the broken springs are not 0 before
+    k = res.events[0].row_before
+    assert res.link_energy(k).sum() > res.model.link_energy(res.q[k], res.lam[k]).sum()
+
+
+def test_render_cli_on_a_rupture_curve(tmp_path, capsys):
+    curve = tmp_path / "t.csv"
+    assert main(["reference", "--nx", "2", "--subdivisions", "1", "--pitch", "10", "--a", "5", "--b", "0.5",
+                 "--s", "3", "--u-max", "10", "--points", "5", "--pivot-rupture", "angle", "--pivot-threshold",
+                 "0.3", "--out", str(curve)]) == 0
+    n_rows = len(curve.read_text().splitlines()) - 1
+    rec = json.loads((tmp_path / "t.events.json").read_text())
+    assert rec["rebuild"]["pivot_threshold"] == 0.3
+    code = main(["render", str(curve), "--out", str(tmp_path / "r"), "--frames", "50", "--size", "320x200",
+                 "--quiet"])
+    if code == 2 and "MUJOCO_GL" in capsys.readouterr().err:  # pragma: no cover - no OpenGL
+        pytest.skip("no OpenGL backend")
+    assert code == 0
+    from PIL import Image
+    assert len(list((tmp_path / "r").glob("frame_*.png"))) == n_rows == 6 + 2
+    with Image.open(tmp_path / "r" / "history.gif") as im:
+        assert im.n_frames == n_rows
+    assert (tmp_path / "r" / "montage.png").exists()
+    # a curve file whose events JSON lacks the rebuild record is refused with what to do
+    del rec["rebuild"]
+    (tmp_path / "t.events.json").write_text(json.dumps(rec))
+    assert main(["render", str(curve), "--out", str(tmp_path / "r2"), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "rebuild" in err and len(err.splitlines()) == 1
