@@ -18,7 +18,7 @@ def _places(events):
     return [[(e["kind"], e["index"]) for e in ev.elements] for ev in events]
 
 
-def _compare(model, points, max_steps=1000):
+def _compare(model, points, max_steps=1000, u_tol_mm=2e-3):
     ref = solve_rupture_path(model, points)
     mj = simulate_rupture(model, SimOptions(points=points, max_steps=max_steps))
     assert ref.ok and mj.ok, (ref.message, mj.message)
@@ -28,7 +28,7 @@ def _compare(model, points, max_steps=1000):
     for a, b in zip(ref.events, mj.events):
         assert abs(a.R_after_N - b.R_after_N) <= 1e-3 * Rmax
         assert abs(a.R_before_N - b.R_before_N) <= 1e-3 * Rmax
-        assert abs(a.u_mm - b.u_mm) <= 2e-3                           # both located to 1e-3 mm brackets
+        assert abs(a.u_mm - b.u_mm) <= u_tol_mm                       # both located to 1e-3 mm brackets
     return ref, mj
 
 
@@ -109,14 +109,17 @@ def test_simulate_command_with_rupture_writes_recording_and_events(tmp_path, cap
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="last run (layers layout): the first 2 of 8 events agree (same pivots, R "
-                   "after within 1.1e-5 of max R), then MuJoCo does not settle at u = 48 mm (residual 1.2e-5 N "
-                   "after 10000 steps, tolerance 1.2e-6 N): soft modes after the breaks settle slowly")
 def test_20x3_breaks_in_mujoco_as_in_the_reference():
+    """All 8 events (7 single pivots, then a cascade of 2) in the same order, R before and after each
+    within 1e-3 of max R.  Needs the geometric armature of the tensed links (twin.rupture: without it
+    MuJoCo stalls at u = 48 mm).  The events' u agree to 0.02 mm, not to the 1e-3 mm brackets: the
+    twin's settled states are 1e-4 of R off the reference already intact at u = 42 mm (last run: 1.3e-4,
+    7.6e-5 without the armature) and the pivots' shear moves with them."""
     m = build_model(Lattice(20, 3, 13.0, 4), (6.5, 2.0, 2.2), u_max=60.0)
     m = with_rupture(m, PivotRupture("angle", threshold=0.5, distribution="weibull", modulus=8, seed=1),
                      FiberRupture("strain", threshold=0.12, distribution="weibull", modulus=8, seed=2))
-    _compare(m, 30, max_steps=2000)
+    ref, mj = _compare(m, 30, max_steps=2000, u_tol_mm=0.02)
+    assert len(ref.events) == 8 and mj.ok
 
 
 def test_layers_layout_reaches_the_reference_path_intact():

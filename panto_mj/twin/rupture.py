@@ -71,6 +71,18 @@ class _BreakingSimulator(Simulator):
             g[~self.d.eq_active[self.C].astype(bool)] = 0.0
         return g
 
+    geo = None   # (nv,) extra armature of the tensed links' geometric stiffness, t·mm² (see _Run.update_geometric)
+
+    def set_tau(self, tau_s: float, setconst: bool = True):
+        """As Simulator.set_tau, plus the geometric armature ``geo`` (when set) on top."""
+        super().set_tau(tau_s, setconst=False)
+        if self.geo is not None:
+            self.m.dof_armature += self.geo
+        if setconst:
+            if getattr(self, "_scratch", None) is None:
+                self._scratch = mujoco.MjData(self.m)
+            mujoco.mj_setConst(self.m, self._scratch)
+
 
 @dataclass
 class RuptureSimResult:
@@ -144,6 +156,42 @@ class _Run:
                 if b in bp and bp[b] in set(model.lattice.pivots.tolist()):
                     self.pivot_eq.setdefault(bp[b], set()).add(int(e))
         self.rows, self.events, self.steps = [], [], 0
+        self._link_hinges()
+
+    def _link_hinges(self):
+        """The hinge dof that turns each link's own body (−1: none)."""
+        m, lat = self.tw.m, self.intact.lattice
+        hd = np.full(len(lat.links), -1)
+        for l in range(len(lat.links)):
+            B = int(m.geom_bodyid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"link{l}")])
+            for j in range(m.body_jntadr[B], m.body_jntadr[B] + m.body_jntnum[B]):
+                if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
+                    hd[l] = m.jnt_dofadr[j]
+        self.link_hinge = hd
+
+    def update_geometric(self):
+        """Armature h²·T·ℓ on the hinge of every link in tension T (N; ℓ its length, mm), from the current state.
+
+        MuJoCo's discrete step solves with the metric M + hD + h²K, K the joint
+        and tendon stiffness only: the geometric stiffness of a tensed link
+        turning about its hinge, T·ℓ (N·mm/rad), is missing.  On 20×3 near
+        u = 44–48 mm it is of the order of the bending stiffness, so light
+        damping overshoots (residual 0.45 N at u = 48 mm with τ ≤ 0.03 s) and
+        the τ escalation that tames it (τ = 3 s: armature 9·h²k on *every* dof)
+        creeps (residual 1e-5 N after 10000 steps).  Adding the missing
+        diagonal as armature restores near-Newton steps where they were lost;
+        the equilibrium is unchanged (armature is inertia only).
+        """
+        A = self.M.families[axial_family(self.M)]
+        mujoco.mj_kinematics(self.sim.m, self.sim.d)       # positions of the state about to be stepped
+        X = self.model_positions()
+        L = np.linalg.norm(X[A.pairs[:, 1]] - X[A.pairs[:, 0]], axis=1)
+        T = np.maximum(np.asarray(A.k, float) * (L - np.asarray(A.rest, float)), 0.0)
+        geo = np.zeros(self.sim.m.nv)
+        ok = self.link_hinge >= 0
+        np.add.at(geo, self.link_hinge[ok], self.o.timestep_s ** 2 * (T * L)[ok])
+        self.sim.geo = geo
+        self.sim.set_tau(self.sim.tau)
 
     def _map_links(self):
         """Per link, the (body or site) of each of its two lattice end points in the link's own tree."""
@@ -211,6 +259,7 @@ class _Run:
         """
         sim, o = self.sim, self.o
         start = start or sim.save()
+        self.update_geometric()
         max_steps = max_steps or o.max_steps
         used, outcome, res, prev = 0, None, np.inf, np.inf
         while used < max_steps:
