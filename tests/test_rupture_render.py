@@ -3,6 +3,7 @@ through every event; `panto-mj render` of a curve written by `panto-mj reference
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -123,3 +124,18 @@ def test_render_cli_on_a_rupture_curve(tmp_path, capsys):
     assert main(["render", str(curve), "--out", str(tmp_path / "r2"), "--quiet"]) == 2
     err = capsys.readouterr().err.strip()
     assert "rebuild" in err and len(err.splitlines()) == 1
+
+
+def test_render_of_a_mujoco_rupture_recording_draws_it_as_a_recording(tmp_path, capsys):
+    """simulate's events JSON (solver mujoco, no rebuild record) beside a recording: drawn as before, said so."""
+    import shutil
+    for ext in ("csv", "json"):
+        shutil.copy(Path(__file__).resolve().parent.parent / "data" / f"paper_like.{ext}", tmp_path / f"sim.{ext}")
+    (tmp_path / "sim.events.json").write_text(json.dumps({"solver": "mujoco", "events": []}))
+    code = main(["render", str(tmp_path / "sim.csv"), "--out", str(tmp_path / "r"), "--frames", "2",
+                 "--size", "160x120", "--format", "png", "--quiet"])
+    err = capsys.readouterr().err
+    if code == 2 and "MUJOCO_GL" in err:  # pragma: no cover - no OpenGL
+        pytest.skip("no OpenGL backend")
+    assert code == 0 and "broken elements are not shown" in err
+    assert len(list((tmp_path / "r").glob("frame_*.png"))) == 2

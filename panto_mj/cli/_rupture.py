@@ -60,6 +60,8 @@ def rupture_source(curve):
         d = json.loads(p.read_text())
     except (OSError, ValueError) as exc:
         raise UserError(f"{p}: cannot read the rupture events ({exc})") from None
+    if isinstance(d, dict) and d.get("solver") == "mujoco" and isinstance(d.get("events"), list):
+        return d                                   # a recording of panto-mj simulate through rupture
     if not isinstance(d, dict) or not isinstance(d.get("rebuild"), dict):
         raise UserError(f"{p}: no 'rebuild' record (written by an older panto-mj reference, or by simulate); "
                         f"run panto-mj reference --pivot-rupture/--fiber-rupture ... --out {curve} again")

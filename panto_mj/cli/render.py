@@ -92,6 +92,11 @@ def _rupture_path(args, src):
     d = rupture_source(src)
     if d is None:
         return None
+    if d.get("solver") == "mujoco":   # simulate's recording: drawn as a recording (posed by the intact model)
+        print(f"note: {src} is a MuJoCo recording through rupture: drawn as a recording, the broken elements "
+              f"are not shown (render the reference path of panto-mj reference with the same criteria)",
+              file=sys.stderr)
+        return None
     if any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit:
         raise UserError("--a/--b/--s, --params and --fit are for recordings; a path through rupture carries "
                         "its own stiffnesses (in NAME.events.json)")
@@ -112,9 +117,9 @@ def run(args) -> int:
         raise UserError(f"{src}: no such file; give a model.xml or a recording NAME.csv")
     is_model = Path(src).suffix.lower() == ".xml"
     rupture = None if is_model or src.lstrip().startswith("<") else _rupture_path(args, src)
+    st = None if is_model or rupture is not None else _stiffness(args, src)
     if rupture is not None:
         src = rupture
-    st = None if is_model or rupture is not None else _stiffness(args, src)
     if is_model and (any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit):
         raise UserError("--a/--b/--s, --params and --fit are for recordings; a model.xml carries its own stiffnesses")
     import matplotlib

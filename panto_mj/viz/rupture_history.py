@@ -18,9 +18,9 @@ from .history import History, _fmt_stiffness, _lattice_text
 __all__ = ["history_from_rupture", "rupture_histories", "broken_at_rows"]
 
 
-def _what(ev) -> str:
+def _what(elements) -> str:
     parts = [f"pivot {e['node']}" if e["kind"] == "pivot" else
-             f"link {e['link_in_segment']} of {e['segment'][0]}-{e['segment'][1]}" for e in ev.elements]
+             f"link {e['link_in_segment']} of {e['segment'][0]}-{e['segment'][1]}" for e in elements]
     return ", ".join(parts[:3]) + (f" … ({len(parts)} elements)" if len(parts) > 3 else "")
 
 
@@ -29,19 +29,32 @@ def broken_at_rows(res):
     (−1: intact) at every row of the rupture path ``res`` (an element is broken from its event's
     'after' row on)."""
     from ..model.rupture import split_points
-    lat = res.model.lattice
-    n = len(res.u_mm)
+    return _broken(res.model.lattice, len(res.u_mm), [ev.to_dict() for ev in res.events],
+                   split_points(res.model))
+
+
+def _broken(lat, n, events, layer):
+    """The arrays of :func:`broken_at_rows` from event dicts (row_after, elements with kind, node, index);
+    ``layer`` maps a pivot's main node to its −45° layer point (absent: the node itself)."""
     links = np.zeros((n, len(lat.links)), bool)
     pivots = np.full((n, lat.n_main), -1, int)
-    layer = split_points(res.model)
-    for ev in res.events:
-        for e in ev.elements:
+    for ev in events:
+        for e in ev["elements"]:
             if e["kind"] == "pivot":
                 c = int(e["node"]) - 1
-                pivots[ev.row_after:, c] = layer.get(c, c)
+                pivots[ev["row_after"]:, c] = layer.get(c, c)
             else:
-                links[ev.row_after:, int(e["index"])] = True
+                links[ev["row_after"]:, int(e["index"])] = True
     return links, pivots
+
+
+def _notes(n, events):
+    notes = [""] * n
+    for ev in events:
+        what = _what(ev["elements"])
+        notes[ev["row_before"]] = f"before event {ev['index']}"
+        notes[ev["row_after"]] = f"after event {ev['index']}: {what}"
+    return notes
 
 
 def _pairs(model) -> np.ndarray:
@@ -58,10 +71,7 @@ def history_from_rupture(res) -> History:
     links, pivots = broken_at_rows(res)
     E = np.array([res.link_energy(k) for k in range(len(res.u_mm))])
     tags = list(res.tags) if res.tags else ["step"] * len(res.u_mm)
-    notes = [""] * len(tags)
-    for ev in res.events:
-        notes[ev.row_before] = f"before event {ev.index}"
-        notes[ev.row_after] = f"after event {ev.index}: {_what(ev)}"
+    notes = _notes(len(tags), [ev.to_dict() for ev in res.events])
     meta = model.meta
     src = "reference model through rupture"
     if {"a_N_per_mm", "b_Nmm", "s_Nmm"} <= set(meta):
@@ -81,15 +91,19 @@ def rupture_histories(res, frames: int = 50, lambdas=()):
     after each event; without events, the rows nearest to ``lambdas``.
     """
     h = history_from_rupture(res)
-    ev_rows = sorted({r for ev in res.events for r in (ev.row_before, ev.row_after)})
+    return _select(h, [ev.to_dict() for ev in res.events], frames, lambdas)
+
+
+def _select(h, events, frames, lambdas):
+    ev_rows = sorted({r for ev in events for r in (ev["row_before"], ev["row_after"])})
     others = [k for k in range(len(h)) if k not in set(ev_rows)]
     room = max(int(frames) - len(ev_rows), min(2, len(others)))
     if len(others) > room:
         pick = np.unique(np.linspace(0, len(others) - 1, room).round().astype(int)) if room > 1 else [len(others) - 1]
         others = [others[i] for i in pick]
     fi = sorted(set(ev_rows) | set(others))
-    if res.events:
-        mi = [ev.row_after for ev in res.events]
+    if events:
+        mi = [ev["row_after"] for ev in events]
     else:
         hi = float(np.max(h.lam)) or 1.0
         mi = [h.nearest(min(float(x), hi)) for x in lambdas]
