@@ -107,6 +107,7 @@ class FitResult:
     spec: ModelSpec = field(default=None, repr=False)
     residuals: np.ndarray = field(default=None, repr=False)
     n_sensitivities: int = 0
+    jacobian: np.ndarray = field(default=None, repr=False)   # whitened ∂r/∂x at the solution (x: log-params)
 
     def to_json(self) -> dict:
         return {
@@ -353,7 +354,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         chi2_dof=None if estimated else chi2 / dof, sigma=sigma_used, sigma_estimated=estimated,
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
         stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
-        n_sensitivities=counter["sensitivities"])
+        n_sensitivities=counter["sensitivities"], jacobian=J)
 
 
 def _default(p):
