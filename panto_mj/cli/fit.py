@@ -38,10 +38,15 @@ def run(args) -> int:
     out["recordings"] = [str(r.path) for r in recs]
     out["model"] = args.model
     dump_json(out, args.out)
-    rows = [(k, res.params[k], res.stderr[k], res.units[k]) for k in res.names]
+    flags = res.identifiability
+    rows = [(k, res.params[k], res.stderr[k], res.units[k], "NOT IDENTIFIED" if k in flags else "ok")
+            for k in res.names]
     print(f"fit of {len(recs)} recording(s), {res.status.value}: {res.n_solves} forward solves, "
           f"{res.seconds:.1f} s")
-    print_table(["param", "value", "std. error", "unit"], rows, ["{}", "{:.5g}", "{:.2g}", "{}"])
+    print_table(["param", "value", "std. error", "unit", "identified"], rows,
+                ["{}", "{:.5g}", "{:.2g}", "{}", "{}"])
+    for k, f in flags.items():
+        print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); would be identified by {f['would_identify']}")
     print("residual RMS: " + ", ".join(f"{k} {v:.4g}" for k, v in res.rms.items())
           + (f"; chi2/dof {res.chi2_dof:.3f}" if res.chi2_dof is not None else "; sigma estimated from the fit"))
     print(f"wrote {args.out}")

@@ -39,6 +39,7 @@ from scipy.optimize import least_squares
 from ..errors import InputError
 from ..model.estimates import eq16
 from .forward import Forward, ForwardError
+from .identifiability import identifiability_flags
 from ..solve.sensitivity import SensitivityError
 from ..model.params import ModelSpec
 
@@ -108,6 +109,7 @@ class FitResult:
     residuals: np.ndarray = field(default=None, repr=False)
     n_sensitivities: int = 0
     jacobian: np.ndarray = field(default=None, repr=False)   # whitened ∂r/∂x at the solution (x: log-params)
+    identifiability: dict = field(default_factory=dict)       # flagged parameters (identifiability.py)
 
     def to_json(self) -> dict:
         return {
@@ -119,6 +121,8 @@ class FitResult:
             "sigma": self.sigma, "sigma_estimated": self.sigma_estimated,
             "n_forward_solves": self.n_solves, "n_sensitivity_passes": self.n_sensitivities,
             "seconds": round(self.seconds, 3),
+            "identifiability": self.identifiability,
+            "not_identified": sorted(self.identifiability),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
@@ -345,6 +349,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         if res_c:
             allr = np.concatenate(res_c)
             rms[name] = float(np.sqrt(np.mean(allr * allr)))
+    flags = identifiability_flags(free, x, lo, hi, th, stderr, [q.name for q in free], corr)
     sigma_used = {}
     for c in chans:
         sigma_used.setdefault(c.name, sig[id(c)])
@@ -354,7 +359,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         chi2_dof=None if estimated else chi2 / dof, sigma=sigma_used, sigma_estimated=estimated,
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
         stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
-        n_sensitivities=counter["sensitivities"], jacobian=J)
+        n_sensitivities=counter["sensitivities"], jacobian=J, identifiability=flags)
 
 
 def _default(p):
