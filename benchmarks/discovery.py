@@ -31,7 +31,13 @@ def main():
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--scaling", action="store_true", help="also time diagnoses of 20x3 recordings")
+    ap.add_argument("--calibrate", type=int, default=0, metavar="N",
+                    help="parametric bootstrap of base fits: N replicates per seed recording; prints the "
+                         "null distribution of the smallest ΔBIC and the false-discovery rate at D_CRIT")
     args = ap.parse_args()
+    if args.calibrate:
+        calibration(args.calibrate, args.jobs or 1)
+        return
     if args.scaling:
         scaling(args.jobs)
     recs = sorted(p.with_suffix("") for p in (ROOT / "data" / "concealed").glob("rec_*.csv"))
@@ -85,6 +91,34 @@ def main():
         print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def calibration(n_per, jobs):
+    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json."""
+    from panto_mj.discover.calibrate import calibrate
+    from panto_mj.discover.selection import D_CRIT, FDR_TARGET
+    from panto_mj.identify.synthetic import synthetic_recording
+    from panto_mj.model.lattice import paper_specimen
+    from panto_mj.model.params import ModelSpec
+    up = np.linspace(0, 12, 70)
+    u = np.concatenate([up, np.full(15, 12.0), up[::-1][1:]])
+    cyc = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u,
+                              t_s=np.arange(len(u)) * 1.0, seed=77, description="cycle with hold")
+    cyc.path = Path("synthetic_cycle")
+    seeds = [read_recording(ROOT / "data" / "paper_like"), read_recording(ROOT / "data" / "paper_like_force_only"),
+             cyc]
+    t0 = time.perf_counter()
+    out = calibrate(seeds, n_per=n_per, jobs=jobs,
+                    progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
+    vals = np.array([r["min_delta_bic"] for r in out["null"]], float)
+    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(seeds)} seed recordings "
+          f"({time.perf_counter() - t0:.0f} s)")
+    print("smallest ΔBIC over every candidate, quantiles: " +
+          ", ".join(f"{q:.0%} {np.quantile(vals, q):.1f}" for q in (0.05, 0.25, 0.5)))
+    print(f"threshold for ≤ {FDR_TARGET:.0%} false discoveries: D_crit = {out['D_crit']:.1f} "
+          f"(in use: {D_CRIT:g}); at D_CRIT: {out['false_at_D_CRIT']}/{out['n']} = {out['rate_at_D_CRIT']:.1%} "
+          f"(95 % upper bound {out['rate_upper95_at_D_CRIT']:.1%})")
+    (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
 def scaling(jobs):

@@ -40,9 +40,11 @@ def test_noise_is_estimated_from_the_data_when_not_given():
 def test_base_model_data_give_none_and_the_report_has_the_stated_shape():
     d = diagnose([_rec(seed=2)], jobs=1)
     r = d.report
-    assert r["format"] == FORMAT and r["verdict"] == "none" and r["effect"] is None
-    assert set(r) >= {"format", "verdict", "effect", "base_fit", "improved_fit", "candidates", "located",
-                      "explanation"}
+    assert FORMAT == "panto-diagnosis/2"
+    assert r["format"] == FORMAT and r["verdict"] == "none" and r["effect"] is None and r["effects"] == []
+    assert set(r) >= {"format", "verdict", "effects", "effect", "alternatives", "base_fit", "improved_fit",
+                      "candidates", "located", "located_after", "explanation"}
+    assert r["noise"]["estimated"] == [] and "as given in the recording" in r["explanation"]
     assert set(r["base_fit"]) >= {"a", "b", "s", "chi2_dof", "rms"} and set(r["base_fit"]["rms"]) == {"R_N", "xy_mm"}
     assert set(r["located"]) == {"nodes", "phases", "u_ranges_mm"}
     assert "fits the recording to its noise level" in r["explanation"]
@@ -53,8 +55,12 @@ def test_base_model_data_give_none_and_the_report_has_the_stated_shape():
 def test_grip_compliance_is_found_and_refitted_to_noise():
     d = diagnose([_rec([GripCompliance()], {"k_grip": 1.0}, seed=5)])
     r = d.report
-    assert r["verdict"] == "grip_compliance"
+    assert r["verdict"] == "explained" and [e["name"] for e in r["effects"]] == ["grip_compliance"]
     assert abs(r["improved_fit"]["chi2_dof"] - 1) < 0.2
+    e = r["effects"][0]
+    assert set(e) >= {"name", "label", "parameters", "stderr", "units", "where", "delta_bic", "chi2_dof_before",
+                      "chi2_dof_after"} and e["chi2_dof_after"]["xy_mm"] < e["chi2_dof_before"]["xy_mm"]
+    assert r["effect"] == e                                  # the alias of panto-diagnosis/1 readers
     k, se = r["effect"]["parameters"]["k_grip"], r["effect"]["stderr"]["k_grip"]
     assert abs(k - 1.0) < 3 * se + 0.02
     assert r["base_fit"]["chi2_dof"] > 1.5 and r["candidates"][0]["name"] == "grip_compliance"
@@ -64,7 +70,8 @@ def test_grip_compliance_is_found_and_refitted_to_noise():
 def test_a_weak_pivot_is_named_by_its_node():
     d = diagnose([_rec([LocalDefect(pivot=4)], {"defect_factor": 0.15}, seed=6)])
     r = d.report
-    assert r["verdict"] == "local_defect" and r["effect"]["where"]["nodes"] == [4]
+    assert r["verdict"] == "explained" and [e["name"] for e in r["effects"]] == ["local_defect"]
+    assert r["effect"]["where"]["nodes"] == [4]
     f, se = r["effect"]["parameters"]["defect_factor"], r["effect"]["stderr"]["defect_factor"]
     assert abs(f - 0.15) < 3 * se + 0.01
     assert 4 in r["located"]["nodes"]
@@ -82,12 +89,18 @@ def test_a_weak_central_pivot_is_absorbed_by_a_uniform_softer_shear():
 
 @pytest.mark.slow
 def test_physics_outside_the_library_is_unexplained_not_forced():
-    """A load-cell artefact (a periodic force error) is no effect of the library."""
+    """A load-cell artefact (a periodic force error) is no effect of the library: never 'explained'; if an
+    effect is decisive at all the verdict is 'partial' and most of the force misfit remains."""
     rec = _rec(seed=7)
     rec.R_N = rec.R_N + 0.012 * np.sin(2 * np.pi * rec.u_mm / 3.0)
     d = diagnose([rec])
-    assert d.report["verdict"] == "unexplained"
-    assert "unexplained" in d.report["explanation"] or "left unexplained" in d.report["explanation"]
+    r = d.report
+    assert r["verdict"] in ("unexplained", "partial")
+    if r["verdict"] == "partial":
+        assert r["removed_fraction"]["R_N"] < 0.5 and "partial" in r["explanation"]
+    else:
+        assert "left unexplained" in r["explanation"]
+    assert len([c for c in r["candidates"] if c.get("label", "") in r["explanation"]]) <= 3
 
 
 def test_robustness_few_samples_is_refused_clearly(tmp_path, capsys):
@@ -130,17 +143,26 @@ def test_concealed_files_reveal_nothing():
     assert all(c >= 2 for c in counts.values()) and len(counts) == 9
 
 
+def true_set(truth):
+    """The set of effect names of an answer-key entry ('effects' for compound cases, else 'verdict')."""
+    return set(truth.get("effects", [truth["verdict"]])) - {"none"}
+
+
+def found_set(report):
+    return {e["name"] for e in report["effects"]} if report["verdict"] in ("explained", "partial") else set()
+
+
 @pytest.mark.slow
 def test_blind_discovery_on_the_concealed_recordings():
     right, chi, false = 0, [], 0
     for name, truth in sorted(KEY.items()):
         d = diagnose([read_recording(ROOT / "data" / "concealed" / name)])
-        v = d.report["verdict"]
-        if v == truth["verdict"]:
+        got = found_set(d.report)
+        if got == true_set(truth):
             right += 1
             fitb = d.report["improved_fit"] or d.report["base_fit"]
             chi.append(fitb["chi2_dof"])
-        if truth["verdict"] == "none" and v != "none":
+        if not true_set(truth) and got:
             false += 1
     assert right >= 0.9 * len(KEY)
     assert false == 0

@@ -15,7 +15,7 @@ ORDER = 50
 
 def add_arguments(p):
     p.add_argument("recordings", nargs="+", help="NAME.csv of each recording (one specimen)")
-    p.add_argument("--out", required=True, help="report.json to write (format panto-diagnosis/1)")
+    p.add_argument("--out", required=True, help="report.json to write (format panto-diagnosis/2)")
     p.add_argument("--plots", help="folder for the plots (fits before/after, residual map)")
     p.add_argument("--write-model", help="MJCF of the improved model")
     p.add_argument("--jobs", type=int, default=None, help="processes for the candidate fits (default: CPUs)")
@@ -52,11 +52,14 @@ def run(args) -> int:
     dump_json(rep, args.out)
     print(f"verdict: {rep['verdict']}  ({diag.seconds:.1f} s)")
     rows = [(c["label"], c.get("chi2_dof", float("nan")), c.get("delta_bic") if c.get("delta_bic") is not None
-             else float("nan"), c.get("held_out_chi2_dof", float("nan")))
+             else float("nan"), "screened" if c.get("screened_only") else "refitted")
             for c in rep["candidates"] if "chi2_dof" in c][:8]
     if rows:
-        print_table(["candidate", "chi2/dof", "dBIC", "held-out chi2/dof"], rows,
-                    ["{}", "{:.3f}", "{:.1f}", "{:.3f}"])
+        print_table(["candidate", "chi2/dof", "dBIC", "fit"], rows, ["{}", "{:.3f}", "{:.1f}", "{}"])
+    for e in rep.get("effects", []):
+        cv = e["cross_validation"]
+        print(f"selected {e['label']}: dBIC {e['delta_bic']:.1f}, held-out (5-fold) dCV {cv['delta_cv']:.1f}"
+              + ("  (over-fitting suspected)" if cv["overfit_suspected"] else ""))
     print(rep["explanation"])
     for w in wrote + [args.out]:
         print(f"wrote {w}")

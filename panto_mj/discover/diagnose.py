@@ -1,52 +1,49 @@
-"""Discrepancy discovery: locate a misfit, name the physics the model left out, add it, refit.
+"""Discrepancy discovery: locate a misfit, name the physics the model left out (one or several effects), refit.
 
 1. **Noise.**  σ per channel from the recording's JSON, else estimated from
-   the data alone (second differences of each channel in time order, which a
-   smooth model misfit does not inflate).
-2. **Base fit** of a, b, s (:func:`panto_mj.fit.fit`).
-3. **Locate.**  Normalised residuals r = (data − model)/σ are judged against
-   noise: χ² per channel, per main node (positions), per phase of the test
-   (loading, unloading, hold) and per range of u, with p-values (Bonferroni
-   over the places tested), and whiteness (lag-1 autocorrelation z = ρ√n).
-4. **Explain.**  Every candidate effect (:mod:`panto_mj.effects`; defect
-   locations screened by a one-parameter fit) is fitted with the base
-   parameters, on a training split of the samples — screened by short fits
-   from the two best points of a multi-start grid (:mod:`panto_mj.starts`),
-   then the three best refitted from two starts each; selection uses the BIC
-   and the χ² of the held-out samples.  The verdict is ``none`` when the
-   base model fits to noise, ``unexplained`` when no candidate is both
-   decisively better (ΔBIC < −10, held-out χ² lower) and adequate (χ²/dof
-   at noise level, white residuals) — a name is never forced.
-5. **Show.**  Plots and the improved MJCF are written by the command.
+   the data alone (:func:`panto_mj.discover.locate.estimate_sigma`); the
+   report says which.
+2. **Base fit** of a, b, s (:func:`panto_mj.identify.fit.fit`).
+3. **Locate.**  Normalised residuals judged against noise per channel,
+   node, phase and range of u (:mod:`panto_mj.discover.locate`).
+4. **Explain.**  Every candidate effect of the library is screened on all
+   samples (short fits from the best points of a multi-start grid; defect
+   locations with their family's global stiffness refitted); the three best
+   effects and the two best pivot and segment defects are refitted with
+   every parameter free.  Forward selection adds effects by the per-channel
+   likelihood evidence D (:mod:`panto_mj.discover.selection`, threshold
+   calibrated for ≤ 5 % false discoveries on base-model data), refitting
+   all parameters jointly; a backward pass drops effects no longer needed
+   (:mod:`panto_mj.discover.compound`).  Interleaved K-fold CV is reported
+   as an over-fitting check.
+5. **Report** (:mod:`panto_mj.discover.report`, ``panto-diagnosis/2``):
+   verdict none / explained / partial / unexplained.
 """
 from __future__ import annotations
 
 import copy
+import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity,
-                      PivotViscosity, ShearNonlinearity, all_locations)
 from ..errors import InputError
-from ..model.estimates import eq16
 from ..identify.fit import SOLVE_ERRORS, fit
-from ..identify.forward import Forward
-from ..model.params import ModelSpec
-from ..identify.starts import grid_starts, search
-from .locate import Z_WHITE, estimate_sigma, locate
+from ..identify.starts import grid_starts, search as grid_search
+from ..model.estimates import eq16
+from .compound import adequate, forward_backward
+from .locate import estimate_sigma, locate
+from .report import FORMAT, alternatives, effect_entry, explain, fit_block, removed_fraction
+from .search import CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
+from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
-__all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT"]
-
-FORMAT = "panto-diagnosis/1"
-DBIC = 10.0            # "very strong" evidence on the BIC scale
+__all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
 
 
 @dataclass
 class Diagnosis:
-    """Everything ``diagnose`` found; ``report`` is the JSON of the issue's format."""
+    """Everything ``diagnose`` found; ``report`` is the JSON of schema ``panto-diagnosis/2``."""
 
     report: dict
     base: object = field(repr=False)
@@ -54,14 +51,7 @@ class Diagnosis:
     recordings: list = field(repr=False, default_factory=list)
     located: dict = field(repr=False, default_factory=dict)
     seconds: float = 0.0
-
-
-class CoarseForward(Forward):
-    """The reference forward model on a 16-point grid per side (cubic interpolation error
-    ≤ 2e-5 N and 4e-5 mm on the concealed recordings, ≤ 0.01 σ; 2× faster than 40 points)."""
-
-    def __init__(self, recording, spec=None):
-        super().__init__(recording, spec, max_points=16)
+    selection: dict = field(repr=False, default_factory=dict)
 
 
 def _with_sigma(rec, sigma):
@@ -70,137 +60,79 @@ def _with_sigma(rec, sigma):
     return r
 
 
-def _split(rec, held):
-    """Copy of ``rec`` with the held-out samples blanked (NaN) in every data channel."""
-    r = copy.copy(rec)
-    r.R_N = np.where(held, np.nan, rec.R_N)
-    if rec.xy is not None:
-        r.xy = np.where(held[:, None, None], np.nan, rec.xy)
-    return r
+def _sigma_note(recordings, sigma):
+    est = sorted({k for r in recordings for k in sigma if k not in r.sigma})
+    txt = ", ".join(f"{k} = {sigma[k]:.3g} {'N' if k == 'R_N' else 'mm'}" for k in sorted(sigma))
+    if not est:
+        return f"Noise σ as given in the recording ({txt})."
+    return (f"No σ was given for {', '.join(est)}: it was estimated from the data alone (pooled residuals of "
+            f"block-wise cubic fits in u order), σ {txt}; every χ² below is relative to this estimate.")
 
 
-def _held_mask(n):
-    block = max(4, n // 24)
-    return ((np.arange(n) // block) % 4) == 2        # a quarter of the test, in blocks
-
-
-
-
-# ---------------------------------------------------------------- candidates
-def candidate_effects(recs, located, max_defects=24):
-    """(label, effect) pairs to try; rate effects only when every recording has time."""
+def _check(recs):
+    if not recs:
+        raise InputError("no recording to diagnose")
     lat = recs[0].lattice
-    has_time = all(r.t_s is not None for r in recs)
-    cands, skipped = [], []
-    for e in (PivotViscosity(), PivotFriction(), PivotPlasticity(), PivotCompliance(), GripCompliance(),
-              AxialNonlinearity(), ShearNonlinearity()):
-        if e.needs_time and not has_time:
-            skipped.append({"name": e.name, "skipped": "needs t_s (time) in the recording"})
-            continue
-        cands.append(e)
-    locs = all_locations(lat)
-    if len(locs) > max_defects and located.get("nodes"):
-        # a large lattice: only the places next to the worst-fitting nodes (the base fit can shift
-        # the misfit around, so on small lattices every place is screened)
-        hot = set(located["nodes"][:3])
-        near = [d for d in locs if hot & set(d.where(lat)["nodes"])]
-        locs = near or locs
-    return cands, locs[:max_defects], skipped
+    if any(r.lattice.spec() != lat.spec() for r in recs):
+        raise InputError("diagnose takes recordings of one specimen; they differ: "
+                         + ", ".join(str(r.lattice.spec()) for r in recs))
+    for r in recs:
+        if np.isfinite(r.R_N).sum() < 10:
+            raise InputError(f"{r.path or 'recording'}: fewer than 10 force samples; too few to judge a "
+                             "misfit against noise")
 
 
-def _summary(label, name, effect, res, recs_full, held_masks):
-    """Fit numbers of one candidate, with its held-out χ²."""
-    chi_held, n_held = 0.0, 0
-    for rec, pred, held in zip(recs_full, res.predictions, held_masks):
-        sR = res.sigma.get("R_N")
-        r = ((rec.R_N - pred.R) / sR)[held]
-        r = r[np.isfinite(r)]
-        chi_held += float(r @ r)
-        n_held += len(r)
-        if rec.xy is not None and "xy_mm" in res.sigma:
-            rx = ((rec.xy - pred.xy) / res.sigma["xy_mm"])[held].ravel()
-            rx = rx[np.isfinite(rx)]
-            chi_held += float(rx @ rx)
-            n_held += len(rx)
-    n = len(res.residuals)
-    k = len(res.names)
-    held_rms = {}
-    for ch in ("R_N", "xy_mm"):
-        vals = []
-        for rec, pred, held in zip(recs_full, res.predictions, held_masks):
-            if ch == "R_N":
-                d = (rec.R_N - pred.R)[held]
-            elif rec.xy is not None:
-                d = (rec.xy - pred.xy)[held].ravel()
-            else:
-                continue
-            vals.append(d[np.isfinite(d)])
-        if vals and sum(len(v) for v in vals):
-            v = np.concatenate(vals)
-            held_rms[ch] = float(np.sqrt(np.mean(v * v)))
-    return {"label": label, "name": name, "effect": effect, "chi2": res.chi2, "n": n, "k": k,
-            "chi2_dof": res.chi2 / max(n - k, 1), "bic": res.chi2 + k * np.log(n),
-            "held_chi2_dof": chi_held / max(n_held, 1), "held_out_rms": held_rms, "params": res.params,
-            "stderr": res.stderr, "status": res.status.value}
+def _pool(recs, base, located, jobs, say, max_defects):
+    """Stage 1 (screen every candidate) and stage 2 (refit the best few with every parameter free)."""
+    lat = recs[0].lattice
+    start = {k: base.params[k] for k in ("a", "b", "s")}
+    cands, locs, skipped = candidate_effects(recs, located, max_defects)
+    say(f"screening {len(cands)} effects and {len(locs)} defect locations")
+    k16 = eq16(1700.0, 0.4, lat)
+    extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
+    tasks = [Task(e.label(), [e], recs, "search", max_nfev=8, extra=extra) for e in cands]
+    tasks += [Task(d.label(), [d], recs, {**start, "defect_factor": d.params[0].start},
+                   fixed=defect_fixed(d, base.params), max_nfev=8) for d in locs]
+    screen = run_tasks(tasks, jobs)
+    ok = sorted((c for c in screen if "res" in c), key=lambda c: c["res"].chi2)
+    top, names = [], set()
+    for c in ok:                                  # the three best effects, one per name
+        if c["names"][0] != "local_defect" and c["names"][0] not in names and len(top) < 3:
+            top.append(c)
+            names.add(c["names"][0])
+    for kind in ("pivot", "segment"):             # and the two best places of each defect kind
+        top += [c for c in ok if c["names"][0] == "local_defect" and
+                (c["effects"][0].pivot is not None) == (kind == "pivot")][:2]
+    refit = []
+    for c in top:
+        e, res = c["effects"][0], c["res"]
+        own = {p.name: res.params[p.name] for p in e.params}
+        st = [{**{k: res.params[k] for k in ("a", "b", "s")}, **own}]
+        if e.name != "local_defect":
+            alt = c.get("alt_params") or {**start, **{p.name: p.start for p in e.params}}
+            st.append({k: v for k, v in alt.items() if k in ("a", "b", "s") or k in own})
+        refit.append(Task(c["label"], [e], recs, st))
+    say(f"refitting {len(refit)} leading candidates with every parameter free: "
+        + ", ".join(t.label for t in refit))
+    pool = run_tasks(refit, jobs, say)
+    return screen, pool, skipped
 
 
-def _fit_task(task):
-    """One candidate fit in a worker process.
-
-    ``start`` is a dict, or ``"search"``: score a grid of starting points
-    (:mod:`panto_mj.starts`, one solve each) and run short fits from the two
-    best; the result carries the other's end point as ``alt_params``.
-    """
-    label, name, effect, recs_train, recs_full, held, start, fixed = task[:8]
-    max_nfev = task[8] if len(task) > 8 else 60
-    extra = task[9] if len(task) > 9 else []
-    lat = recs_full[0].lattice
-    umax = max(float(np.max(np.abs(r.u_mm))) for r in recs_full)
-    spec = ModelSpec(lat, u_max=umax, effects=[] if effect is None else [effect], fixed=dict(fixed or {}))
-    try:
-        if start == "search":
-            pts = search(recs_train, spec, grid_starts(spec, extra), recs_full[0].sigma, forward=CoarseForward,
-                         keep=2)
-            starts = [th for _, th in pts] or [{}]
-        else:
-            starts = [start]
-        fits = []
-        for st in starts:
-            try:
-                fits.append(fit(recs_train, spec, start=st, max_nfev=max_nfev, forward=CoarseForward))
-            except SOLVE_ERRORS:
-                continue
-        if not fits:
-            raise RuntimeError("no start could be solved")
-        fits.sort(key=lambda r: r.chi2)
-        # the forward model ran on every sample, so the predictions cover the held-out ones too
-        out = _summary(label, name, effect, fits[0], recs_full, held)
-        out["alt_params"] = fits[1].params if len(fits) > 1 else None
-        return out
-    except Exception as exc:  # a candidate that cannot be fitted is reported, not fatal
-        return {"label": label, "name": name, "effect": effect, "error": f"{type(exc).__name__}: {exc}"}
+def _cand_row(c, base, screened_only=False):
+    if "res" not in c:
+        return {"name": c["names"][0], "label": c["label"], "error": c["error"]}
+    res = c["res"]
+    ev = evidence(base, res)
+    row = {"name": c["names"][0], "label": c["label"], "chi2_dof": res.chi2 / res.dof, "delta_bic": ev["D"],
+           "delta_bic_per_channel": ev["per_channel"],
+           "parameters": dict(res.params), "fit_status": res.status.value}
+    if screened_only:
+        row["screened_only"] = True
+    return row
 
 
-def _run(tasks, jobs, progress):
-    if jobs == 1 or len(tasks) == 1:
-        out = []
-        for t in tasks:
-            out.append(_fit_task(t))
-            if progress:
-                progress(f"fitted {t[0]}")
-        return out
-    with ProcessPoolExecutor(max_workers=jobs) as ex:
-        futs = [ex.submit(_fit_task, t) for t in tasks]
-        out = []
-        for t, f in zip(tasks, futs):
-            out.append(f.result())
-            if progress:
-                progress(f"fitted {t[0]}")
-        return out
-
-
-# ---------------------------------------------------------------- main
-def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnosis:
+def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effects=3,
+             force_search=False) -> Diagnosis:
     """Diagnose one or more recordings of one specimen (see the module docstring).
 
     Parameters
@@ -212,20 +144,15 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
         ``progress(text)`` for long work.
     max_defects : int
         Largest number of defect locations screened.
+    max_effects : int
+        Largest number of effects selected together.
+    force_search : bool
+        Search for effects even when the base model fits to noise (threshold calibration).
     """
-    import os
     t0 = time.perf_counter()
     recs = list(recordings)
-    if not recs:
-        raise InputError("no recording to diagnose")
+    _check(recs)
     lat = recs[0].lattice
-    if any(r.lattice.spec() != lat.spec() for r in recs):
-        raise InputError("diagnose takes recordings of one specimen; they differ: "
-                         + ", ".join(str(r.lattice.spec()) for r in recs))
-    for r in recs:
-        if np.isfinite(r.R_N).sum() < 10:
-            raise InputError(f"{r.path or 'recording'}: fewer than 10 force samples; too few to judge a "
-                             "misfit against noise")
     jobs = jobs or os.cpu_count() or 1
     sig = [estimate_sigma(r) for r in recs]
     recs = [_with_sigma(r, s) for r, s in zip(recs, sig)]
@@ -233,103 +160,68 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24) -> Diagnos
     say("base fit")
     base = _base_fit(recs)
     located = locate(recs, base)
-    report = {"format": FORMAT, "verdict": "none", "effect": None,
-              "base_fit": _fit_block(base), "improved_fit": None, "candidates": [],
+    note = _sigma_note(recordings, base.sigma)
+    report = {"format": FORMAT, "verdict": "none", "effects": [], "effect": None, "alternatives": [],
+              "base_fit": fit_block(base), "improved_fit": None, "candidates": [],
               "located": {"nodes": located["nodes"], "phases": located["phases"],
-                          "u_ranges_mm": located["u_ranges_mm"]},
-              "noise": {"sigma": base.sigma, "given": [sorted(r.sigma) for r in recordings]},
+                          "u_ranges_mm": located["u_ranges_mm"]}, "located_after": None,
+              "noise": {"sigma": base.sigma, "given": [sorted(r.sigma) for r in recordings],
+                        "estimated": sorted({k for r in recordings for k in base.sigma if k not in r.sigma}),
+                        "note": note},
               "tests": {k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
+              "selection": {"criterion": "per-channel likelihood, σ profiled, BIC penalty",
+                            "decisive_if_delta_bic_below": -D_CRIT, "false_discovery_target": FDR_TARGET,
+                            "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE},
               "explanation": ""}
-    if located["fits_to_noise"]:
-        report["explanation"] = _explain_none(base, located)
+    if located["fits_to_noise"] and not force_search:
+        report["explanation"] = explain(report, base, located, note)
+        report["seconds"] = round(time.perf_counter() - t0, 2)
         return Diagnosis(report, base, None, recs, located, time.perf_counter() - t0)
 
-    # --- explain: candidate fits on a training split, judged on held-out samples
-    held = [_held_mask(r.n_samples) for r in recs]
-    train = [_split(r, h) for r, h in zip(recs, held)]
-    start = {k: base.params[k] for k in ("a", "b", "s")}
-    cands, locs, skipped = candidate_effects(recs, located, max_defects)
-    # stage 1: every effect with a short fit (a, b, s free), every defect location with a, b, s held
-    say(f"screening {len(cands)} effects and {len(locs)} defect locations")
-    # (effects start from the best points of a grid search — Eq. 16 ratios, the base fit and a coarse
-    # grid of ratios and effect values — since a missing hysteresis or rate effect can drive the base
-    # fit to a bound, and force-only data leave a, b, s several valleys)
-    k16 = eq16(1700.0, 0.4, lat)
-    extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
-    screen = _run([(e.label(), e.name, e, train, recs, held, "search", None, 8, extra) for e in cands] +
-                  [(e.label(), e.name, e, train, recs, held, {p.name: p.start for p in e.params}, start)
-                   for e in locs], jobs, None)
-    ok = sorted((c for c in screen if "error" not in c), key=lambda c: c["chi2"])
-    top, names = [], set()
-    for c in ok:
-        if c["name"] not in names and len(top) < 3:
-            top.append(c)
-            names.add(c["name"])
-    # stage 2: the three best, with a, b, s refitted too
-    tasks = [("base", "base", None, train, recs, held, start, None)]
-    for c in top:     # two starts each: where the screening ended, and its runner-up (or the base fit)
-        eff = c["effect"]
-        tasks.append((c["label"], c["name"], eff, train, recs, held,
-                      {**{k: c["params"][k] for k in ("a", "b", "s") if k in c["params"]},
-                       **{p.name: c["params"][p.name] for p in eff.params}}, None))
-        alt = c.get("alt_params") or {**start, **{p.name: (c["params"][p.name] if eff.name == "local_defect"
-                                                           else p.start) for p in eff.params}}
-        tasks.append((c["label"], c["name"], eff, train, recs, held,
-                      {k: v for k, v in alt.items() if k in ("a", "b", "s") or k in {p.name for p in eff.params}},
-                      None))
-    say(f"fitting {len(top)} leading candidates from two starts each on {jobs} processes: "
-        + ", ".join(c["label"] for c in top))
-    results = _run(tasks, jobs, say)
-    best_of = {}
-    for r in results:                       # keep the better start of each candidate
-        if r["label"] not in best_of or ("error" in best_of[r["label"]] and "error" not in r) or \
-                ("error" not in r and r["chi2"] < best_of[r["label"]]["chi2"]):
-            best_of[r["label"]] = r
-    results = list(best_of.values())
-    base_t = next(r for r in results if r["label"] == "base")
-    cand = [r for r in results if r["label"] != "base"]
-    for c in cand:
-        if "error" not in c:
-            c["dbic"] = c["bic"] - base_t["bic"]
-            c["held_ratio"] = c["held_chi2_dof"] / max(base_t["held_chi2_dof"], 1e-300)
-    good = [c for c in cand if "error" not in c and c["dbic"] < -DBIC and c["held_ratio"] < 0.9]
-    # one name per effect in the table (the best defect location stands for local_defect)
-    full = {c["label"] for c in cand}
-    report["candidates"] = [_cand_row(c) for c in sorted(cand, key=lambda c: c.get("bic", np.inf))]
-    report["candidates"] += [{**_cand_row(c), "screened_only": True} for c in ok if c["label"] not in full]
-    report["candidates"] += [{"name": c["name"], "label": c["label"], "error": c["error"]}
-                             for c in screen if "error" in c] + skipped
-    improved, best = None, None
-    if good:
-        best = min(good, key=lambda c: c["bic"])
-        say(f"refitting {best['label']} on all samples")
-        spec = ModelSpec(lat, u_max=max(float(np.max(np.abs(r.u_mm))) for r in recs), effects=[best["effect"]])
-        improved = fit(recs, spec, start={**start, **{k: v for k, v in best["params"].items()}},
-                       forward=CoarseForward)
-        after = locate(recs, improved)
-        adequate = (improved.chi2 / improved.dof <= 1.2 and
-                    all(abs(z) <= 2 * Z_WHITE for z in after["whiteness"].values()))
-        report["improved_fit"] = _fit_block(improved, best["effect"])
+    screen, pool, skipped = _pool(recs, base, located, jobs, say, max_defects)
+    t_sel = time.perf_counter()
+    sel = forward_backward(recs, base, pool, jobs=jobs, progress=say, max_effects=max_effects)
+    full = {c["label"] for c in pool}
+    rows = sorted((_cand_row(c, base) for c in pool if "res" in c), key=lambda r: r["delta_bic"])
+    rows += [_cand_row(c, base, True) for c in screen if "res" in c and c["label"] not in full]
+    rows += [_cand_row(c, base) for c in screen + pool if "res" not in c] + skipped
+    report["candidates"] = rows
+    report["selection"].update({"trials": sel["trials"], "dropped": sel["dropped"],
+                                "search_seconds": round(time.perf_counter() - t_sel, 2),
+                                "min_delta_bic": min((r["delta_bic"] for r in rows if "delta_bic" in r),
+                                                     default=None)})
+    improved = None
+    if sel["effects"]:
+        improved = sel["res"]
+        ok, after = adequate(recs, improved)
+        report["improved_fit"] = fit_block(improved, sel["effects"])
         report["located_after"] = {"nodes": after["nodes"], "phases": after["phases"],
-                                   "u_ranges_mm": after["u_ranges_mm"], "fits_to_noise": after["fits_to_noise"]}
-        report["effect"] = {"name": best["name"], "label": best["label"],
-                            "parameters": {p.name: improved.params[p.name] for p in best["effect"].params},
-                            "stderr": {p.name: improved.stderr.get(p.name) for p in best["effect"].params},
-                            "units": {p.name: p.unit for p in best["effect"].params},
-                            "where": best["effect"].where(lat), "doc": best["effect"].doc}
-        report["verdict"] = best["name"] if adequate else "unexplained"
+                                   "u_ranges_mm": after["u_ranges_mm"], "fits_to_noise": after["fits_to_noise"],
+                                   "channels": after["channels"]}
+        ents = [effect_entry(s, improved, lat) for s in sel["steps"]]
+        report["effects"] = sorted(ents, key=lambda e: e["delta_bic"])
+        report["effect"] = report["effects"][0]
+        report["alternatives"] = alternatives(sel, recs)
+        report["removed_fraction"] = removed_fraction(base, improved)
+        report["verdict"] = "explained" if ok else "partial"
     else:
         report["verdict"] = "unexplained"
-    report["explanation"] = _explain(report, base, improved, located, best)
+    report["explanation"] = explain(report, base, located, note)
     report["seconds"] = round(time.perf_counter() - t0, 2)
-    return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0)
+    return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
+
+
+def null_statistic(recs, jobs=1) -> float:
+    """Smallest ΔBIC (D) of any candidate against the base fit, searched even at noise (calibration)."""
+    d = diagnose(recs, jobs=jobs, max_effects=1, force_search=True)
+    return d.report["selection"]["min_delta_bic"]
 
 
 def _base_fit(recs):
     """The base fit from the paper's path and from the best point of a grid of a : b : s ratios."""
     res = fit(recs, forward=CoarseForward)
     spec = res.spec
-    pts = search(recs, spec, grid_starts(spec), res.sigma, forward=CoarseForward, keep=1)
+    pts = grid_search(recs, spec, grid_starts(spec), res.sigma, forward=CoarseForward, keep=1)
     if pts and pts[0][0] < res.chi2:
         try:
             other = fit(recs, spec, start=pts[0][1], forward=CoarseForward)
@@ -339,59 +231,3 @@ def _base_fit(recs):
             other.stages = {**res.stages, "grid_start": pts[0][1]}
             return other
     return res
-
-
-def _fit_block(res, effect=None):
-    out = {k: res.params[k] for k in ("a", "b", "s")}
-    out["stderr"] = {k: res.stderr.get(k) for k in res.names}
-    out["chi2_dof"] = res.chi2 / res.dof
-    out["rms"] = dict(res.rms)
-    if effect is not None:
-        for p in effect.params:
-            out[p.name] = res.params[p.name]
-    return out
-
-
-def _cand_row(c):
-    if "error" in c:
-        return {"name": c["name"], "label": c["label"], "error": c["error"]}
-    return {"name": c["name"], "label": c["label"], "chi2_dof": c["chi2_dof"], "bic": c["bic"],
-            "delta_bic": c.get("dbic"), "held_out_rms": c["held_out_rms"], "held_out_chi2_dof": c["held_chi2_dof"],
-            "parameters": {k: v for k, v in c["params"].items()}, "fit_status": c["status"]}
-
-
-def _explain_none(base, loc):
-    ch = ", ".join(f"{k}: χ²/dof {t['chi2_dof']:.2f} (p = {t['p']:.2g})" for k, t in loc["channels"].items())
-    return (f"The base enhanced Piola–Hencky model (a = {base.params['a']:.4g} N/mm, b = {base.params['b']:.4g} "
-            f"N·mm, s = {base.params['s']:.4g} N·mm) fits the recording to its noise level ({ch}; residual "
-            "autocorrelation z " + ", ".join(f"{k} {z:.1f}" for k, z in loc["whiteness"].items()) +
-            "). No missing physics is needed to explain these data.")
-
-
-def _explain(rep, base, improved, loc, best):
-    where = []
-    if loc["nodes"]:
-        where.append(f"at main nodes {', '.join(map(str, loc['nodes'][:6]))}")
-    if loc["phases"]:
-        where.append(f"in the {', '.join(loc['phases'])} phase(s)")
-    if loc["u_ranges_mm"]:
-        where.append("for u in " + ", ".join(f"[{a:.1f}, {b:.1f}] mm" for a, b in loc["u_ranges_mm"]))
-    ch = ", ".join(f"{k} χ²/dof {t['chi2_dof']:.2f}" for k, t in loc["channels"].items())
-    text = (f"The base model (a = {base.params['a']:.4g} N/mm, b = {base.params['b']:.4g} N·mm, "
-            f"s = {base.params['s']:.4g} N·mm) does not fit to noise ({ch}); the misfit lies "
-            f"{'; '.join(where) if where else 'spread over the test'}. ")
-    if best is None:
-        return text + ("None of the candidate effects (" + ", ".join(c["label"] for c in rep["candidates"]
-                                                                   if "label" in c) +
-                       ") improves the fit decisively on held-out data, so the discrepancy is left unexplained.")
-    e = rep["effect"]
-    pars = ", ".join(f"{k} = {v:.4g} ± {(e['stderr'][k] or 0):.2g} {e['units'][k]}" for k, v in e["parameters"].items())
-    fit2 = rep["improved_fit"]
-    text += (f"Adding {best['label']} ({best['effect'].doc}) with {pars} lowers the BIC by {-best['dbic']:.0f} "
-             f"and the held-out χ²/dof from {best['held_chi2_dof'] / best['held_ratio']:.2f} to "
-             f"{best['held_chi2_dof']:.2f}; refitted on all samples, χ²/dof is {fit2['chi2_dof']:.2f} with "
-             f"a = {fit2['a']:.4g} N/mm, b = {fit2['b']:.4g} N·mm, s = {fit2['s']:.4g} N·mm.")
-    if rep["verdict"] == "unexplained":
-        text += " Even so the residuals stay above noise, so the verdict is 'unexplained' (closest: " \
-                f"{best['label']})."
-    return text

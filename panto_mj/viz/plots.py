@@ -171,7 +171,8 @@ def diagnosis_figure(diag):
     ncol = 2 if has_xy else 1
     fig, axes = plt.subplots(2, ncol, figsize=(6.0 * ncol, 6.4), squeeze=False, sharex="col",
                              gridspec_kw={"height_ratios": [2, 1.3]})
-    label_imp = f"with {diag.report['effect']['label']}" if imp is not None else None
+    label_imp = ("with " + " + ".join(e["label"] for e in diag.report.get("effects") or [diag.report["effect"]])
+                 if imp is not None else None)
     for i, rec in enumerate(recs):
         u = rec.u_mm
         pb = base.predictions[i]
