@@ -48,40 +48,78 @@ def main():
     for path in recs:                       # blind: the key is read only after every diagnosis
         t0 = time.perf_counter()
         d = diagnose([read_recording(path)], jobs=args.jobs)
-        results[path.name] = {"verdict": d.report["verdict"], "seconds": time.perf_counter() - t0,
-                              "effect": d.report["effect"], "improved_fit": d.report["improved_fit"],
-                              "base_fit": d.report["base_fit"], "located": d.report["located"]}
-        print(f"  {path.name}: {d.report['verdict']} ({results[path.name]['seconds']:.0f} s)", file=sys.stderr,
-              flush=True)
+        rep = d.report
+        results[path.name] = {"verdict": rep["verdict"], "seconds": time.perf_counter() - t0,
+                              "effects": rep["effects"], "improved_fit": rep["improved_fit"],
+                              "base_fit": rep["base_fit"], "located": rep["located"],
+                              "search_seconds": rep.get("selection", {}).get("search_seconds")}
+        print(f"  {path.name}: {rep['verdict']} {[e['label'] for e in rep['effects']]} "
+              f"({results[path.name]['seconds']:.0f} s)", file=sys.stderr, flush=True)
     if not results:
         return
     key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
-    names = sorted({key[n]["verdict"] for n in results} | {r["verdict"] for r in results.values()})
-    conf = {t: {p: 0 for p in names} for t in names}
+    evaluate(results, key)
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def true_set(truth):
+    return set(truth.get("effects", [truth["verdict"]])) - {"none"}
+
+
+def found_set(r):
+    return {e["name"] for e in r["effects"]} if r["verdict"] in ("explained", "partial") else set()
+
+
+def outcome(truth, found):
+    """Set-level outcome: right set / missing one / extra one / wrong."""
+    if truth == found:
+        return "right set"
+    if found < truth and len(truth - found) == 1:
+        return "missing one"
+    if truth < found and len(found - truth) == 1:
+        return "extra one"
+    return "wrong"
+
+
+def evaluate(results, key):
+    """Print the set-level confusion, the false-discovery rate on none cases, parameter errors, times."""
+    cols = ("right set", "missing one", "extra one", "wrong")
+    groups = {}
     for n, r in results.items():
-        conf[key[n]["verdict"]][r["verdict"]] += 1
-    w = max(len(x) for x in names)
-    print("confusion matrix (rows: truth, columns: verdict)")
-    print(" " * (w + 1) + " ".join(f"{p[:6]:>6}" for p in names))
-    for t in names:
-        print(f"{t:>{w}} " + " ".join(f"{conf[t][p]:>6}" for p in names))
-    right = [n for n, r in results.items() if r["verdict"] == key[n]["verdict"]]
-    nones = [n for n in results if key[n]["verdict"] == "none"]
-    false = [n for n in nones if results[n]["verdict"] != "none"]
-    print(f"\naccuracy {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
-          f"false discoveries on none cases: {len(false)}/{len(nones)}")
-    print(f"\n{'recording':>10} {'truth':>20} {'verdict':>20} {'param':>14} {'true':>8} {'found':>9} "
-          f"{'err %':>6} {'chi2/dof':>8} {'s':>5}")
+        t = true_set(key[n])
+        g = "none" if not t else ("one effect" if len(t) == 1 else "two effects")
+        if key[n].get("sparse"):
+            g += " (sparse)"
+        groups.setdefault(g, {c: 0 for c in cols})[outcome(t, found_set(r))] += 1
+    w = max(len(g) for g in groups)
+    print("set-level confusion (rows: truth, columns: outcome)")
+    print(" " * (w + 1) + " ".join(f"{c:>11}" for c in cols))
+    for g in sorted(groups):
+        print(f"{g:>{w}} " + " ".join(f"{groups[g][c]:>11}" for c in cols))
+    right = [n for n, r in results.items() if found_set(r) == true_set(key[n])]
+    nones = [n for n in results if not true_set(key[n])]
+    false = [n for n in nones if found_set(results[n])]
+    print(f"\nright set {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
+          f"false discoveries on none cases: {len(false)}/{len(nones)}"
+          + (f" = {len(false) / len(nones):.0%}" if nones else ""))
+    verdicts = {}
+    for r in results.values():
+        verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
+    print("verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(verdicts.items())))
+    print(f"\n{'recording':>10} {'truth':>36} {'found':>36} {'param':>14} {'true':>8} {'found':>9} "
+          f"{'err %':>6} {'s':>5}")
     for n in sorted(results):
         r, k = results[n], key[n]
-        chi = (r["improved_fit"] or r["base_fit"])["chi2_dof"]
+        got = {p: v for e in r["effects"] for p, v in e["parameters"].items()}
         rows = list(k["parameters"].items()) or [("-", None)]
         for pname, true in rows:
-            found = (r["effect"] or {}).get("parameters", {}).get(pname) if r["verdict"] == k["verdict"] else None
+            found = got.get(pname.split("@")[0]) if true is not None else None
             err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
-            print(f"{n:>10} {k['verdict']:>20} {r['verdict']:>20} {pname:>14} "
+            print(f"{n:>10} {'+'.join(sorted(true_set(k))) or 'none':>36} "
+                  f"{'+'.join(sorted(found_set(r))) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
-                  f"{err} {chi:8.3f} {r['seconds']:5.0f}")
+                  f"{err} {r['seconds']:5.0f}")
     print("\ntime per recording (s) by lattice:")
     by = {}
     for n, r in results.items():
@@ -89,8 +127,10 @@ def main():
         by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
     for lat, ts in sorted(by.items()):
         print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
-    if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+    comp = [r["search_seconds"] for n, r in results.items() if len(true_set(key[n])) > 1 and r["search_seconds"]]
+    if comp:
+        print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "
+              f"max {max(comp):.0f} s")
 
 
 def calibration(n_per, jobs):

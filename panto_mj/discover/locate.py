@@ -26,7 +26,9 @@ def estimate_sigma(rec) -> dict:
     the residual variance pooled over the blocks (residual dof = n − 4 per
     block), leaving out blocks above 3× the median variance (a kink of the
     response inside a block).  A smooth misfit of the model does not inflate
-    it.  Over the 20 concealed recordings (130–300 samples) the force σ
+    it.  Without time, a change of the u step by a quarter of its median
+    counts as a kink (digitised curves jitter the spacing).  Over the 20
+    concealed recordings (130–300 samples) the force σ
     scatters by 5 % (largest error 11 %) and the position σ by 2 %, against
     8 % and 19 % for the RMS of second differences.
     """
@@ -47,10 +49,15 @@ def _block_sigma(x, u, t=None, block=16, degree=3, reject=3.0):
     """Pooled residual σ of degree-``degree`` fits over blocks within constant-rate stretches (x's unit)."""
     n = len(x)
     kink = np.zeros(max(n - 2, 0), bool)
+    # without time, the spacing of u is the only trace of the protocol, and a digitised curve jitters it:
+    # a change of the step by a quarter of its median (reversals, holds, speed changes) is a kink
+    rel = 1e-3 if t is not None else None
     for s in (u, t):
         if s is not None and n > 2:
             d = np.diff(s)
-            kink |= np.abs(d[1:] - d[:-1]) > 1e-3 * max(float(np.max(np.abs(d))), 1e-12)
+            tol = rel * max(float(np.max(np.abs(d))), 1e-12) if rel else 0.25 * max(float(np.median(np.abs(d))),
+                                                                                    1e-12)
+            kink |= np.abs(d[1:] - d[:-1]) > tol
     edges = np.concatenate([[0], np.flatnonzero(kink) + 1, [n]])
     var, dof = [], []
     for a, b in zip(edges[:-1], edges[1:]):
