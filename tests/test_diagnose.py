@@ -140,7 +140,11 @@ def test_concealed_files_reveal_nothing():
     counts = {}
     for v in KEY.values():
         counts[v["verdict"]] = counts.get(v["verdict"], 0) + 1
-    assert all(c >= 2 for c in counts.values()) and len(counts) == 9
+    assert all(c >= 2 for c in counts.values()) and len(counts) == 10     # nine effects, none, compound
+    pairs = {frozenset(v["effects"]) for v in KEY.values() if len(v.get("effects", [])) == 2}
+    assert len(pairs) >= 8
+    sparse = [v for v in KEY.values() if v.get("sparse")]
+    assert len(sparse) >= 3
 
 
 def true_set(truth):
