@@ -2,6 +2,7 @@
 from types import SimpleNamespace
 
 import numpy as np
+import pytest
 from scipy.stats import chi2
 
 from panto_mj.discover.selection import (D_CRIT, cv_channel_chi2, evidence, interleaved_folds,
@@ -76,7 +77,7 @@ def test_linearised_cv_is_exact_refit_cv_for_a_linear_model():
     X = np.column_stack([np.ones_like(t), t, t ** 2])
     y = 1 + t - t ** 2 + 0.05 * rng.standard_normal(len(t))
     m = _lsq({"R_N": X}, {"R_N": y}, {"R_N": 0.05})
-    chi, n = cv_channel_chi2(m, 5)["R_N"]
+    chi, n = cv_channel_chi2(m, 5, ridge=1e-12)["R_N"]
     fold = interleaved_folds(len(t), 5)
     exact = 0.0
     for k in range(5):
@@ -94,3 +95,19 @@ def test_threshold_from_a_null_sample_is_its_lower_five_percent_point():
     th = threshold_from_null(null, 0.05)
     np.testing.assert_allclose(th["D_crit"], chi2.ppf(0.95, 3), rtol=0.05)
     assert th["rate_upper95_at_D_CRIT"] >= th["rate_at_D_CRIT"]
+
+
+@pytest.mark.slow
+def test_false_discoveries_on_a_parametric_bootstrap_of_a_base_fit_are_rare():
+    """Base-model data (bootstrap of a base fit: reference solver, fresh noise): the smallest ΔBIC of every
+    candidate stays above −D_CRIT.  At a 5 % rate, 2 or more hits in 5 replicates has probability 2 %."""
+    from panto_mj.discover.calibrate import calibrate
+    from panto_mj.identify.synthetic import synthetic_recording
+    from panto_mj.model.lattice import paper_specimen
+    from panto_mj.model.params import ModelSpec
+    u = np.linspace(0, 12, 40)
+    seed_rec = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u, nodes="none",
+                                   seed=21)
+    out = calibrate([seed_rec], n_per=5, jobs=2, seed=500)
+    assert out["n"] == 5
+    assert out["false_at_D_CRIT"] <= 1

@@ -37,8 +37,12 @@ def _sources(res, effects):
     return out
 
 
-def forward_backward(recs, base, pool, *, jobs=1, progress=None, max_effects=3, max_trials=4):
+def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, max_effects=3, max_trials=4):
     """Select effects from ``pool`` (single-effect results: dicts with 'effects', 'res').
+
+    ``screened``: further single-effect results of short screening fits (not refitted); from the second
+    step on they are tried too (an effect that alone explains little can complete another), starting
+    from their screening values.
 
     Returns {'steps': [...], 'effects': [Effect], 'res': FitResult, 'trials': [...], 'dropped': [...],
     'seconds': float}; each step holds the effect added, the evidence D (per channel), the CV check and
@@ -51,7 +55,13 @@ def forward_backward(recs, base, pool, *, jobs=1, progress=None, max_effects=3, 
         p["evidence"] = evidence(base, p["res"])
     singles.sort(key=lambda p: p["evidence"]["D"])
     src = {"base": {k: base.params[k] for k in ("a", "b", "s")}}
-    for p in singles:
+    have = {p["effects"][0].label() for p in singles}
+    extra = [p for p in screened if "res" in p and p["effects"][0].label() not in have
+             and p["effects"][0].name != "local_defect"]
+    for p in extra:
+        p["evidence"] = evidence(base, p["res"])
+    extra.sort(key=lambda p: p["evidence"]["D"])
+    for p in singles + extra:
         src.update({k: v for k, v in _sources(p["res"], p["effects"]).items() if k != "base"})
     chosen, cur, steps, trials = [], base, [], []
     fits = {(): base}                                 # fitted effect sets (by labels) → FitResult
@@ -64,7 +74,7 @@ def forward_backward(recs, base, pool, *, jobs=1, progress=None, max_effects=3, 
         if not chosen:
             options = [(p["effects"], p["res"]) for p in singles]
         else:
-            ok = [p for p in singles if compatible(chosen + p["effects"])]
+            ok = [p for p in singles + extra if compatible(chosen + p["effects"])]
             kinds, first, rest = set(), [], []
             for p in ok:                               # one trial per kind of effect first, then the others
                 e = p["effects"][0]

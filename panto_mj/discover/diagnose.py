@@ -180,7 +180,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
 
     screen, pool, skipped = _pool(recs, base, located, jobs, say, max_defects)
     t_sel = time.perf_counter()
-    sel = forward_backward(recs, base, pool, jobs=jobs, progress=say, max_effects=max_effects)
+    sel = forward_backward(recs, base, pool, screened=screen, jobs=jobs, progress=say, max_effects=max_effects)
     full = {c["label"] for c in pool}
     rows = sorted((_cand_row(c, base) for c in pool if "res" in c), key=lambda r: r["delta_bic"])
     rows += [_cand_row(c, base, True) for c in screen if "res" in c and c["label"] not in full]

@@ -139,6 +139,14 @@ def _channels(d):
     return ", ".join(f"{k} {v:.2f}" for k, v in d.items())
 
 
+def _flags(block):
+    f = block.get("not_identified") or {}
+    if not f:
+        return ""
+    return " Not identified by this recording: " + "; ".join(
+        f"{k} ({', '.join(v['reasons'])}; {v['would_identify']} would identify it)" for k, v in f.items()) + "."
+
+
 def explain(rep, base, loc, sigma_note):
     """The paragraph for a lab note (names at most three candidates, counts the rest)."""
     ch = ", ".join(f"{k} χ²/dof {t['chi2_dof']:.2f}" for k, t in loc["channels"].items())
@@ -146,7 +154,7 @@ def explain(rep, base, loc, sigma_note):
             f"s = {base.params['s']:.4g} N·mm) ")
     if rep["verdict"] == "none":
         return text + (f"fits the recording to its noise level ({ch}). No missing physics is needed to "
-                       "explain these data.")
+                       "explain these data.") + _flags(rep["base_fit"])
     text += f"does not fit to noise ({ch}); the misfit lies {_where(rep['located'])}. "
     cands = [c for c in rep["candidates"] if c.get("delta_bic") is not None]
     if rep["verdict"] == "unexplained":
@@ -156,8 +164,9 @@ def explain(rep, base, loc, sigma_note):
         return text + (f"No candidate effect is decisive (ΔBIC < −{D_CRIT:g}, a threshold giving ≤ "
                        f"{FDR_TARGET:.0%} false discoveries on base-model data); the closest are {names}"
                        + (f", and {rest} others fared worse" if rest > 0 else "") +
-                       ". The discrepancy is left unexplained.")
+                       ". The discrepancy is left unexplained.") + _flags(rep["base_fit"])
     parts = []
+    imp = rep["improved_fit"]
     for e in rep["effects"]:
         pars = ", ".join(f"{k} = {v:.4g} ± {(e['stderr'][k] or float('nan')):.2g} {e['units'][k]}"
                          for k, v in e["parameters"].items())
@@ -174,7 +183,8 @@ def explain(rep, base, loc, sigma_note):
         rem = ", ".join(f"{k} {100 * v:.0f} %" for k, v in rep["removed_fraction"].items())
         text += (f"This removes {rem} of the excess misfit, but a misfit remains "
                  f"{_where(rep['located_after'])}: the explanation is partial.")
-    if rep["alternatives"]:
+    text += _flags(imp)
+    if rep["alternatives"] and len(rep["effects"]) <= 2:      # at most three names in the paragraph
         a = rep["alternatives"][0]
         more = len(rep["alternatives"]) - 1
         text += (f" The data cannot tell {a['instead_of']} from {a['label']} (ΔBIC {a['delta_bic']:+.1f}); "

@@ -44,6 +44,10 @@ def candidate_effects(recs, located, max_defects=24):
             skipped.append({"name": e.name, "skipped": "needs t_s (time) in the recording"})
             continue
         cands.append(e)
+    if not any(r.xy is not None for r in recs):
+        # force alone cannot place a defect (many places give the same curve within noise)
+        skipped.append({"name": "local_defect", "skipped": "needs node positions to be placed"})
+        return cands, [], skipped
     locs = all_locations(lat)
     if len(locs) > max_defects and located.get("nodes"):
         # a large lattice: only the places next to the worst-fitting nodes

@@ -85,11 +85,13 @@ def _sample_index(res):
     return np.concatenate(idx), np.concatenate(rec)
 
 
-def cv_channel_chi2(res, k: int = K_FOLDS, ridge: float = 1e-9) -> dict:
+def cv_channel_chi2(res, k: int = K_FOLDS, ridge: float = 1e-3) -> dict:
     """Held-out χ² and count per channel from interleaved K-fold CV, linearised at the full fit.
 
-    For fold f: Δx = −(J₋ᶠᵀJ₋ᶠ)⁻¹ J₋ᶠᵀ r₋ᶠ (one Gauss–Newton step without the fold), held-out
-    residuals r_f + J_f Δx.  Needs ``res.jacobian`` (whitened ∂r/∂x at the solution).
+    For fold f: Δx = −(J₋ᶠᵀJ₋ᶠ + λI)⁻¹ J₋ᶠᵀ r₋ᶠ (one damped Gauss–Newton step without the fold, on
+    columns scaled to unit norm; λ = ``ridge`` keeps directions the data barely fix — a parameter at
+    its bound — from swinging; λ → 0 is exact for a linear model), held-out residuals r_f + J_f Δx.
+    Needs ``res.jacobian`` (whitened ∂r/∂x at the solution).
     """
     J, r = res.jacobian, res.residuals
     if J is None:
