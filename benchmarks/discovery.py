@@ -1,12 +1,16 @@
-"""Blind discovery on the concealed recordings: confusion matrix, accuracy, parameter errors.
+"""Blind discovery on the concealed recordings: set-level confusion, false discoveries, parameter errors, times.
 
-    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling]
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling] [--calibrate N]
 
 Runs ``diagnose`` on every recording of data/concealed/ without looking at
-the answer key, then compares with tests/concealed_key.json, and prints the
-time per recording by lattice (target: ≤ 2 min for the paper specimen on
-2 cores).  ``--scaling`` also diagnoses larger lattices (the shipped 20×3
-recording and a synthetic 20×3 one with grip compliance) and reports time.
+the answer key, then compares the set of effects found with the key's
+(tests/concealed_key.json): right set / missing one / extra one / wrong,
+the false-discovery rate on the ``none`` cases, recovered parameters, and
+the time per recording by lattice (target: ≤ 2 min for the paper specimen,
+≤ 5 min for 12×2, on 2 cores).  ``--scaling`` also diagnoses larger
+lattices.  ``--calibrate N`` runs the parametric bootstrap of base fits
+that calibrates the selection threshold (N replicates per seed recording)
+and prints the false-discovery rate at the threshold in use.
 """
 from __future__ import annotations
 

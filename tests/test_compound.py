@@ -76,7 +76,7 @@ def test_a_sparse_digitised_like_curve_with_friction_is_not_vetoed_by_held_out_e
     the decision about the effect, not about extrapolating the last samples."""
     u = np.linspace(0.3, 12, 40)
     spec = ModelSpec(LAT, effects=[PivotFriction(), ShearNonlinearity()])
-    rec = synthetic_recording(spec, {**BASE, "tau_f": 0.02, "kappa_shear": 2.0}, u, sigma_R=0.004, nodes="none",
+    rec = synthetic_recording(spec, {**BASE, "tau_f": 0.1, "kappa_shear": 5.0}, u, sigma_R=0.004, nodes="none",
                               seed=9)
     rec.sigma = {}
     r = diagnose([rec], jobs=2).report

@@ -83,6 +83,12 @@ class Task:
         self.extra, self.forward = list(extra or []), forward
 
     def __call__(self):
+        # a trial step far from equilibrium can overflow before the solver reports the failure, which the
+        # fit handles (it steps back); the warnings of such failed solves are not the user's business
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            return self._fit()
+
+    def _fit(self):
         recs = self.recs
         umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
         spec = ModelSpec(recs[0].lattice, u_max=umax, effects=compose(self.effects), fixed=self.fixed)
