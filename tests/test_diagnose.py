@@ -171,3 +171,24 @@ def test_blind_discovery_on_the_concealed_recordings():
     assert right >= 0.9 * len(KEY)
     assert false == 0
     assert all(abs(c - 1) <= 0.2 for c in chi), chi
+
+
+def test_alternatives_carry_the_test_that_separates_them_and_the_text_names_at_most_three():
+    from types import SimpleNamespace
+    from panto_mj.discover.report import alternatives, explain, separating_test
+    from panto_mj.model.effects import PivotFriction, PivotPlasticity, PivotViscosity
+    rec = _rec(seed=3)
+    single = lambda e, d: {"effects": [e], "evidence": {"D": d}}
+    fr, pl, vi = PivotFriction(), PivotPlasticity(), PivotViscosity()
+    sel = {"effects": [fr], "singles": [single(fr, -100.0), single(pl, -97.0), single(vi, -60.0)]}
+    alts = alternatives(sel, [rec])
+    assert [a["name"] for a in alts] == ["pivot_plasticity"] and alts[0]["instead_of"] == "pivot_friction"
+    assert abs(alts[0]["delta_bic"] - 3.0) < 1e-12 and "unloading" in alts[0]["separating_test"]
+    assert "node positions" in separating_test("local_defect", "grip_compliance", [rec])
+    base = SimpleNamespace(params=BASE)
+    cands = [{"label": f"cand{i}", "delta_bic": -5.0 + i} for i in range(30)]
+    rep = {"verdict": "unexplained", "candidates": cands, "located": {"nodes": [], "phases": [], "u_ranges_mm": []},
+           "base_fit": {}}
+    loc = {"channels": {"R_N": {"chi2_dof": 3.0}}}
+    text = explain(rep, base, loc, "Noise σ as given.")
+    assert sum(f"cand{i} " in text for i in range(30)) == 3 and "27 others" in text

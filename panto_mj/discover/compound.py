@@ -16,7 +16,9 @@ from .locate import Z_WHITE, locate
 from .search import Task, run_tasks, start_for
 from .selection import CHI2_ADEQUATE, D_CRIT, cv_evidence, evidence
 
-__all__ = ["forward_backward", "adequate"]
+__all__ = ["forward_backward", "adequate", "JOINT_NFEV"]
+
+JOINT_NFEV = 25         # least-squares iterations of a joint refit (it starts from the fitted parts)
 
 
 def adequate(recs, res) -> tuple[bool, dict]:
@@ -87,7 +89,7 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
                 effs = chosen + p["effects"]
                 srcs = {**src, **_sources(cur, chosen)}
                 tasks.append(Task(" + ".join(e.label() for e in effs), effs, recs, start_for(effs, srcs),
-                                  max_nfev=40))
+                                  max_nfev=JOINT_NFEV))
             say(f"forward step {len(chosen) + 1}: {len(tasks)} joint refits")
             outs = run_tasks(tasks, jobs, say)
             options = []
@@ -121,7 +123,7 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
             res0 = fits.get(key)
             if res0 is None:
                 t = Task(" + ".join(x.label() for x in rest), rest, recs,
-                         start_for(rest, _sources(cur, chosen)), max_nfev=40)
+                         start_for(rest, _sources(cur, chosen)), max_nfev=JOINT_NFEV)
                 o = run_tasks([t], 1)[0]
                 res0 = o.get("res")
                 if res0 is None:
