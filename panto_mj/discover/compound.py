@@ -39,7 +39,7 @@ def _sources(res, effects):
     return out
 
 
-def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, max_effects=3, max_trials=4):
+def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, max_effects=3, max_trials=6):
     """Select effects from ``pool`` (single-effect results: dicts with 'effects', 'res').
 
     ``screened``: further single-effect results of short screening fits (not refitted); from the second
@@ -76,7 +76,8 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
         if not chosen:
             options = [(p["effects"], p["res"]) for p in singles]
         else:
-            ok = [p for p in singles + extra if compatible(chosen + p["effects"])]
+            ok = sorted((p for p in singles + extra if compatible(chosen + p["effects"])),
+                        key=lambda p: p["evidence"]["D"])
             kinds, first, rest = set(), [], []
             for p in ok:                               # one trial per kind of effect first, then the others
                 e = p["effects"][0]
