@@ -1,12 +1,16 @@
-"""Blind discovery on the concealed recordings: confusion matrix, accuracy, parameter errors.
+"""Blind discovery on the concealed recordings: set-level confusion, false discoveries, parameter errors, times.
 
-    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling]
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling] [--calibrate N]
 
 Runs ``diagnose`` on every recording of data/concealed/ without looking at
-the answer key, then compares with tests/concealed_key.json, and prints the
-time per recording by lattice (target: ≤ 2 min for the paper specimen on
-2 cores).  ``--scaling`` also diagnoses larger lattices (the shipped 20×3
-recording and a synthetic 20×3 one with grip compliance) and reports time.
+the answer key, then compares the set of effects found with the key's
+(tests/concealed_key.json): right set / missing one / extra one / wrong,
+the false-discovery rate on the ``none`` cases, recovered parameters, and
+the time per recording by lattice (target: ≤ 2 min for the paper specimen,
+≤ 5 min for 12×2, on 2 cores).  ``--scaling`` also diagnoses larger
+lattices.  ``--calibrate N`` runs the parametric bootstrap of base fits
+that calibrates the selection threshold (N replicates per seed recording)
+and prints the false-discovery rate at the threshold in use.
 """
 from __future__ import annotations
 
@@ -31,7 +35,13 @@ def main():
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--scaling", action="store_true", help="also time diagnoses of 20x3 recordings")
+    ap.add_argument("--calibrate", type=int, default=0, metavar="N",
+                    help="parametric bootstrap of base fits: N replicates per seed recording; prints the "
+                         "null distribution of the smallest ΔBIC and the false-discovery rate at D_CRIT")
     args = ap.parse_args()
+    if args.calibrate:
+        calibration(args.calibrate, args.jobs or 1)
+        return
     if args.scaling:
         scaling(args.jobs)
     recs = sorted(p.with_suffix("") for p in (ROOT / "data" / "concealed").glob("rec_*.csv"))
@@ -42,40 +52,78 @@ def main():
     for path in recs:                       # blind: the key is read only after every diagnosis
         t0 = time.perf_counter()
         d = diagnose([read_recording(path)], jobs=args.jobs)
-        results[path.name] = {"verdict": d.report["verdict"], "seconds": time.perf_counter() - t0,
-                              "effect": d.report["effect"], "improved_fit": d.report["improved_fit"],
-                              "base_fit": d.report["base_fit"], "located": d.report["located"]}
-        print(f"  {path.name}: {d.report['verdict']} ({results[path.name]['seconds']:.0f} s)", file=sys.stderr,
-              flush=True)
+        rep = d.report
+        results[path.name] = {"verdict": rep["verdict"], "seconds": time.perf_counter() - t0,
+                              "effects": rep["effects"], "improved_fit": rep["improved_fit"],
+                              "base_fit": rep["base_fit"], "located": rep["located"],
+                              "search_seconds": rep.get("selection", {}).get("search_seconds")}
+        print(f"  {path.name}: {rep['verdict']} {[e['label'] for e in rep['effects']]} "
+              f"({results[path.name]['seconds']:.0f} s)", file=sys.stderr, flush=True)
     if not results:
         return
     key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
-    names = sorted({key[n]["verdict"] for n in results} | {r["verdict"] for r in results.values()})
-    conf = {t: {p: 0 for p in names} for t in names}
+    evaluate(results, key)
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def true_set(truth):
+    return set(truth.get("effects", [truth["verdict"]])) - {"none"}
+
+
+def found_set(r):
+    return {e["name"] for e in r["effects"]} if r["verdict"] in ("explained", "partial") else set()
+
+
+def outcome(truth, found):
+    """Set-level outcome: right set / missing one / extra one / wrong."""
+    if truth == found:
+        return "right set"
+    if found < truth and len(truth - found) == 1:
+        return "missing one"
+    if truth < found and len(found - truth) == 1:
+        return "extra one"
+    return "wrong"
+
+
+def evaluate(results, key):
+    """Print the set-level confusion, the false-discovery rate on none cases, parameter errors, times."""
+    cols = ("right set", "missing one", "extra one", "wrong")
+    groups = {}
     for n, r in results.items():
-        conf[key[n]["verdict"]][r["verdict"]] += 1
-    w = max(len(x) for x in names)
-    print("confusion matrix (rows: truth, columns: verdict)")
-    print(" " * (w + 1) + " ".join(f"{p[:6]:>6}" for p in names))
-    for t in names:
-        print(f"{t:>{w}} " + " ".join(f"{conf[t][p]:>6}" for p in names))
-    right = [n for n, r in results.items() if r["verdict"] == key[n]["verdict"]]
-    nones = [n for n in results if key[n]["verdict"] == "none"]
-    false = [n for n in nones if results[n]["verdict"] != "none"]
-    print(f"\naccuracy {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
-          f"false discoveries on none cases: {len(false)}/{len(nones)}")
-    print(f"\n{'recording':>10} {'truth':>20} {'verdict':>20} {'param':>14} {'true':>8} {'found':>9} "
-          f"{'err %':>6} {'chi2/dof':>8} {'s':>5}")
+        t = true_set(key[n])
+        g = "none" if not t else ("one effect" if len(t) == 1 else "two effects")
+        if key[n].get("sparse"):
+            g += " (sparse)"
+        groups.setdefault(g, {c: 0 for c in cols})[outcome(t, found_set(r))] += 1
+    w = max(len(g) for g in groups)
+    print("set-level confusion (rows: truth, columns: outcome)")
+    print(" " * (w + 1) + " ".join(f"{c:>11}" for c in cols))
+    for g in sorted(groups):
+        print(f"{g:>{w}} " + " ".join(f"{groups[g][c]:>11}" for c in cols))
+    right = [n for n, r in results.items() if found_set(r) == true_set(key[n])]
+    nones = [n for n in results if not true_set(key[n])]
+    false = [n for n in nones if found_set(results[n])]
+    print(f"\nright set {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
+          f"false discoveries on none cases: {len(false)}/{len(nones)}"
+          + (f" = {len(false) / len(nones):.0%}" if nones else ""))
+    verdicts = {}
+    for r in results.values():
+        verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
+    print("verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(verdicts.items())))
+    print(f"\n{'recording':>10} {'truth':>36} {'found':>36} {'param':>14} {'true':>8} {'found':>9} "
+          f"{'err %':>6} {'s':>5}")
     for n in sorted(results):
         r, k = results[n], key[n]
-        chi = (r["improved_fit"] or r["base_fit"])["chi2_dof"]
+        got = {p: v for e in r["effects"] for p, v in e["parameters"].items()}
         rows = list(k["parameters"].items()) or [("-", None)]
         for pname, true in rows:
-            found = (r["effect"] or {}).get("parameters", {}).get(pname) if r["verdict"] == k["verdict"] else None
+            found = got.get(pname.split("@")[0]) if true is not None else None
             err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
-            print(f"{n:>10} {k['verdict']:>20} {r['verdict']:>20} {pname:>14} "
+            print(f"{n:>10} {'+'.join(sorted(true_set(k))) or 'none':>36} "
+                  f"{'+'.join(sorted(found_set(r))) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
-                  f"{err} {chi:8.3f} {r['seconds']:5.0f}")
+                  f"{err} {r['seconds']:5.0f}")
     print("\ntime per recording (s) by lattice:")
     by = {}
     for n, r in results.items():
@@ -83,8 +131,38 @@ def main():
         by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
     for lat, ts in sorted(by.items()):
         print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
-    if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+    comp = [r["search_seconds"] for n, r in results.items() if len(true_set(key[n])) > 1 and r["search_seconds"]]
+    if comp:
+        print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "
+              f"max {max(comp):.0f} s")
+
+
+def calibration(n_per, jobs):
+    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json."""
+    from panto_mj.discover.calibrate import calibrate
+    from panto_mj.discover.selection import D_CRIT, FDR_TARGET
+    from panto_mj.identify.synthetic import synthetic_recording
+    from panto_mj.model.lattice import paper_specimen
+    from panto_mj.model.params import ModelSpec
+    up = np.linspace(0, 12, 70)
+    u = np.concatenate([up, np.full(15, 12.0), up[::-1][1:]])
+    cyc = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u,
+                              t_s=np.arange(len(u)) * 1.0, seed=77, description="cycle with hold")
+    cyc.path = Path("synthetic_cycle")
+    seeds = [read_recording(ROOT / "data" / "paper_like"), read_recording(ROOT / "data" / "paper_like_force_only"),
+             cyc]
+    t0 = time.perf_counter()
+    out = calibrate(seeds, n_per=n_per, jobs=jobs,
+                    progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
+    vals = np.array([r["min_delta_bic"] for r in out["null"]], float)
+    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(seeds)} seed recordings "
+          f"({time.perf_counter() - t0:.0f} s)")
+    print("smallest ΔBIC over every candidate, quantiles: " +
+          ", ".join(f"{q:.0%} {np.quantile(vals, q):.1f}" for q in (0.05, 0.25, 0.5)))
+    print(f"threshold for ≤ {FDR_TARGET:.0%} false discoveries: D_crit = {out['D_crit']:.1f} "
+          f"(in use: {D_CRIT:g}); at D_CRIT: {out['false_at_D_CRIT']}/{out['n']} = {out['rate_at_D_CRIT']:.1%} "
+          f"(95 % upper bound {out['rate_upper95_at_D_CRIT']:.1%})")
+    (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
 def scaling(jobs):

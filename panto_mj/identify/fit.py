@@ -40,6 +40,7 @@ from scipy.optimize import least_squares
 from ..errors import InputError
 from ..model.estimates import eq16
 from .forward import Forward, ForwardError
+from .identifiability import identifiability_flags
 from ..solve.sensitivity import SensitivityError
 from ..model.params import ModelSpec
 
@@ -110,6 +111,8 @@ class FitResult:
     n_sensitivities: int = 0
     specs: list = field(default_factory=list, repr=False)   # one ModelSpec per recording
     single: list = field(default_factory=list, repr=False)  # per recording: its own SE and correlations
+    jacobian: np.ndarray = field(default=None, repr=False)   # whitened ∂r/∂x at the solution (x: log-params)
+    identifiability: dict = field(default_factory=dict)       # flagged parameters (identifiability.py)
 
     def per_recording(self) -> list:
         """Per recording: test label, residual RMS per channel (N, mm) and number of samples used."""
@@ -134,6 +137,8 @@ class FitResult:
             "sigma": self.sigma, "sigma_estimated": self.sigma_estimated,
             "n_forward_solves": self.n_solves, "n_sensitivity_passes": self.n_sensitivities,
             "seconds": round(self.seconds, 3),
+            "identifiability": self.identifiability,
+            "not_identified": sorted(self.identifiability),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
@@ -359,6 +364,7 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         if res_c:
             allr = np.concatenate(res_c)
             rms[name] = float(np.sqrt(np.mean(allr * allr)))
+    flags = identifiability_flags(free, x, lo, hi, th, stderr, [q.name for q in free], corr)
     sigma_used = {}
     for c in chans:
         sigma_used.setdefault(c.name, sig[id(c)])
@@ -368,7 +374,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         chi2_dof=None if estimated else chi2 / dof, sigma=sigma_used, sigma_estimated=estimated,
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
         stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
-        n_sensitivities=counter["sensitivities"], specs=specs, single=single)
+        n_sensitivities=counter["sensitivities"], specs=specs, single=single, jacobian=J,
+        identifiability=flags)
 
 
 def _single_precision(J, r, chans, n_recs, free, th, estimated):
