@@ -7,7 +7,7 @@ from ._common import UserError
 from ..model.lattice import Lattice
 from ._common import add_lattice_args, add_stiffness_args, add_test_args, test_from_args
 
-# panto_mj.mjcf imports MuJoCo: load it only when the command runs, so that the
+# panto_mj.twin imports MuJoCo: load it only when the command runs, so that the
 # other commands (and `panto-mj --help`) work even where MuJoCo cannot start
 LAYOUTS = ("star", "fiber", "forest", "layers")
 

@@ -7,7 +7,7 @@ from ._common import UserError
 from ..io.recording import write_recording
 from ._common import add_rupture_args, print_table, rupture_criteria_from_args
 
-# defaults of panto_mj.quasistatic.SimOptions (not imported here: it loads MuJoCo)
+# defaults of panto_mj.twin.quasistatic.SimOptions (not imported here: it loads MuJoCo)
 TOL_N, MAX_STEPS, TAU_S = 1e-6, 500, 3e-5
 
 NAME = "simulate"

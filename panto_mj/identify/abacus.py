@@ -2,7 +2,7 @@
 
 One stiffness at a time is set to each of a list of values while the other
 two stay at their base values; every set is solved along the bias-extension
-path with :func:`panto_mj.reference.solve_path`, and the reaction curves are
+path with :func:`panto_mj.solve.reference.solve_path`, and the reaction curves are
 drawn on a logarithmic R axis, one panel per swept stiffness.  From such a
 chart the paper reads how a (N/mm), b and s (N·mm) each shape R(λ).
 

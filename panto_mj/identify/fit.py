@@ -25,7 +25,7 @@ path).
 
 The elastic model is path-independent: loading, unloading and holds in u(t)
 are predicted identically at equal u.  Rate and history effects enter
-through :mod:`panto_mj.effects` and the same fitting code.
+through :mod:`panto_mj.model.effects` and the same fitting code.
 """
 from __future__ import annotations
 
@@ -84,7 +84,7 @@ class FitResult:
     (order ``names``); ``rms`` the residual RMS per channel (N, mm);
     ``chi2_dof`` is None when a σ had to be estimated; ``n_solves`` counts
     forward solves (one per recording per call), ``n_sensitivities`` forward
-    sensitivity passes (:meth:`panto_mj.forward.Forward.jacobian`, no solve).
+    sensitivity passes (:meth:`panto_mj.identify.forward.Forward.jacobian`, no solve).
     """
 
     params: dict
@@ -203,8 +203,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         ``progress(text)`` called once per function evaluation.
     forward : class
         Forward model, ``forward(recording, spec)`` with ``predict(theta, warm)``:
-        :class:`panto_mj.forward.Forward` (the reference solver, default) or
-        the MuJoCo twin's (:mod:`panto_mj.mujoco_forward`).  When its
+        :class:`panto_mj.identify.forward.Forward` (the reference solver, default) or
+        the MuJoCo twin's (:mod:`panto_mj.identify.mujoco_forward`).  When its
         instances have ``analytic_jacobian`` true, the Jacobian comes from
         ``jacobian(theta, names, base)`` (sensitivities, no solve per
         parameter); otherwise, or when that raises SensitivityError, from

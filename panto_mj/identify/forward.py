@@ -5,7 +5,7 @@
   (solved by continuation from u = 0 on each side, at the samples themselves
   or on a grid with cubic interpolation for long recordings);
 * models with history or rate effects (``ModelSpec.stateful``) are solved
-  step by step along the recorded sequence by :mod:`panto_mj.history`.
+  step by step along the recorded sequence by :mod:`panto_mj.solve.history`.
 
 A warm start (the states of a nearby parameter set) lets a finite-difference
 Jacobian cost one or two Newton loops per point.
@@ -18,7 +18,7 @@ The explicit partials ∂s/∂θ_j and ∂R/∂θ_j are one-sided differences of
 element forces of the families that θ_j changes, at the converged q (a
 force evaluation, not a solve); dR/dq comes from the element Hessians.
 History models propagate the same linearisation increment by increment
-(:func:`panto_mj.history.history_jacobian`).  The state sensitivities are
+(:func:`panto_mj.solve.history.history_jacobian`).  The state sensitivities are
 kept on the prediction, so a later ``predict`` seeded with it starts every
 Newton solve from the first-order extrapolated states (q + dq/dθ·Δθ).
 """
@@ -111,7 +111,7 @@ class Forward:
 
         A subclass that replaces ``predict`` (e.g. the MuJoCo twin) but not
         ``jacobian`` predicts something else: it gets False, and
-        :func:`panto_mj.fit.fit` uses finite differences of its solves.
+        :func:`panto_mj.identify.fit.fit` uses finite differences of its solves.
         """
         cls = type(self)
         return cls.predict is Forward.predict or cls.jacobian is not Forward.jacobian

@@ -1,12 +1,12 @@
-"""The MuJoCo twin as a forward model for :func:`panto_mj.fit.fit` (``panto-mj fit --model mujoco``).
+"""The MuJoCo twin as a forward model for :func:`panto_mj.identify.fit.fit` (``panto-mj fit --model mujoco``).
 
-:class:`MujocoForward` has the interface of :class:`panto_mj.forward.Forward`
+:class:`MujocoForward` has the interface of :class:`panto_mj.identify.forward.Forward`
 (``MujocoForward(recording, spec).predict(theta, warm) -> Prediction``) and
 the same load grid: the distinct values of λ = u/u_max on each side of 0,
 or ``max_points`` evenly spaced ones per side when there are more, with
 cubic interpolation to the samples.  At every grid point the twin of
 ``spec.build(theta)`` (:func:`panto_mj.twin.spec.model_to_spec`) is settled
-quasi-statically by :class:`panto_mj.quasistatic.Simulator`; each side is a
+quasi-statically by :class:`panto_mj.twin.quasistatic.Simulator`; each side is a
 continuation from the reference state.
 
 Speed:

@@ -1,12 +1,12 @@
 """The enhanced Piola–Hencky model of a lattice: energy, reaction, tangent.
 
-A :class:`Model` is a list of element families (:mod:`panto_mj.terms`) on
+A :class:`Model` is a list of element families (:mod:`panto_mj.model.terms`) on
 points ``X = X0 + λ·u_max·ū + T·q``: ``q`` are the free displacements
 (mm), ``ū`` the grip's displacement pattern per mm of machine travel and
 ``T`` maps each point coordinate to at most one unknown (``dof[c]``, −1 when
 prescribed).  Extra physics is a *modifier*: a function that returns a new
 Model with families added or replaced, points added, or the dof map changed
-(see :mod:`panto_mj.effects`); nothing here needs to know about it.
+(see :mod:`panto_mj.model.effects`); nothing here needs to know about it.
 
 The total potential is the sum of Eqs. (1)–(3) of the seed paper; the
 residual s = ∂E/∂q (Eq. 4) and the tangent K = ∂s/∂q (Eq. 6) are assembled
@@ -90,7 +90,7 @@ class Model:
     X0 : (n, 2) float
         Reference positions of all points, mm.
     families : list
-        Element families (:class:`~panto_mj.terms.Axial`, :class:`~panto_mj.terms.Angle`, …).
+        Element families (:class:`~panto_mj.model.terms.Axial`, :class:`~panto_mj.model.terms.Angle`, …).
     dof : (2n,) int
         Unknown index of each point coordinate, −1 if prescribed.
     ubar : (2n,) float

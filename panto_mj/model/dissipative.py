@@ -1,6 +1,6 @@
 """Angle springs with history: viscous and Prandtl (spring + slider) elements.
 
-Both are solved incrementally (:mod:`panto_mj.history`): over a step from
+Both are solved incrementally (:mod:`panto_mj.solve.history`): over a step from
 t_{n−1} to t_n the element contributes an *incremental potential* whose
 minimiser together with the elastic energy is the backward-Euler update —
 so every step is an ordinary Newton solve on a Model.
@@ -35,7 +35,7 @@ def _angle(fam, X):
 class ViscousAngle(Angle):
     """Dashpots on angles.
 
-    Parameters (beyond :class:`~panto_mj.terms.Angle`'s)
+    Parameters (beyond :class:`~panto_mj.model.terms.Angle`'s)
     ----------
     c : (n,) float
         Viscosity per angle, N·mm·s/rad.
@@ -68,7 +68,7 @@ class ViscousAngle(Angle):
 class PrandtlAngle(Angle):
     """Spring in series with a slider on angles.
 
-    Parameters (beyond :class:`~panto_mj.terms.Angle`'s)
+    Parameters (beyond :class:`~panto_mj.model.terms.Angle`'s)
     ----------
     x_yield : (n,) float
         Elastic range of the spring before the slider moves, rad.

@@ -66,7 +66,7 @@ class Huber:
 
     e = ½·k·x² for |x| ≤ x_y, else k·x_y·(|x| − x_y/2): the force k·x saturates
     at the yield force k·x_y.  ``x`` is measured from the slider's current
-    position; :class:`~panto_mj.dissipative.PrandtlAngle` moves the slider
+    position; :class:`~panto_mj.model.dissipative.PrandtlAngle` moves the slider
     after each converged increment.
 
     Parameters

@@ -3,7 +3,7 @@
 A :class:`ModelSpec` is "the lattice, the base law and a list of effects";
 ``build(theta)`` turns parameter values into a :class:`~panto_mj.model.Model`.
 Fitting and discovery only ever see a ModelSpec, so a new effect (see
-:mod:`panto_mj.effects`) is usable everywhere once it exists.
+:mod:`panto_mj.model.effects`) is usable everywhere once it exists.
 """
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ class ParamSpec:
     start : float, optional
         Where a fit starts (default: geometric or arithmetic middle of the bounds).
     grid : tuple of float
-        Values (in ``unit``) a multi-start search tries (:mod:`panto_mj.starts`);
+        Values (in ``unit``) a multi-start search tries (:mod:`panto_mj.identify.starts`);
         force-unit values are relative to s = 1 N·mm before the common scaling.
     """
 
@@ -76,7 +76,7 @@ class ModelSpec:
     u_max : float
         Grip travel at λ = 1, mm (use the recording's largest |u|).
     effects : list
-        Effects (:mod:`panto_mj.effects`) applied in order after the base model.
+        Effects (:mod:`panto_mj.model.effects`) applied in order after the base model.
     bending : str
         Base bending law, 'cosine' (Eq. 1) or 'quadratic'.
     fixed : dict

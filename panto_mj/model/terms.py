@@ -43,7 +43,7 @@ class Axial:
     k : (n,) float
         Stiffness, N/mm for the quadratic law.
     law : object
-        A law from :mod:`panto_mj.laws` (default quadratic, Eq. 2).
+        A law from :mod:`panto_mj.model.laws` (default quadratic, Eq. 2).
     kind : str
         Energy channel the family reports to ('a', 'b' or 's').
     owners : (n, 2) int
@@ -113,7 +113,7 @@ class Angle:
     k : (n,) float
         Stiffness, N·mm (per element; Eq. 1 ``b``, Eq. 3 ``s``).
     law : object
-        A law from :mod:`panto_mj.laws`.
+        A law from :mod:`panto_mj.model.laws`.
     kind : str
         Energy channel ('b' bending, 's' shear).
     owners : (n, 2) int

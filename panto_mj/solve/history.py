@@ -1,7 +1,7 @@
 """Step-by-step solution along a recorded u(t), for models with history or rate.
 
 Each sample is one implicit (backward-Euler) increment: families with a
-``begin_step(X_prev, dt)`` / ``end_step(X)`` pair (:mod:`panto_mj.dissipative`)
+``begin_step(X_prev, dt)`` / ``end_step(X)`` pair (:mod:`panto_mj.model.dissipative`)
 freeze their state, the increment is an ordinary equilibrium solve, and
 the state is then updated.  Elastic models give the same answer as the
 path-independent forward model (tested).
@@ -206,7 +206,7 @@ def history_jacobian(spec, theta, names, recording, base, rel_step=None):
         step sequence of the solve, substeps and bisections included.
     rel_step : float, optional
         Relative parameter step of the force and state differences
-        (default :data:`panto_mj.forward.REL_STEP`).
+        (default :data:`panto_mj.identify.forward.REL_STEP`).
 
     Returns
     -------

@@ -1,7 +1,7 @@
 """The reference solution: the equilibrium path of a lattice model under λū.
 
 :func:`solve_path` runs Newton (Eq. 7) or the Riks arc-length scheme
-(Eqs. 8–15) from :mod:`panto_mj.solvers` and returns one
+(Eqs. 8–15) from :mod:`panto_mj.solve.solvers` and returns one
 :class:`PathResult` for the whole path — the ground truth the MuJoCo model
 and the identification are checked against.
 """

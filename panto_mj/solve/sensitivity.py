@@ -6,8 +6,8 @@ per point and shared by every parameter.  The explicit partials ∂s/∂θ_j
 and ∂R/∂θ_j are one-sided differences (relative step :data:`REL_STEP`) of
 the element forces of the families θ_j changes, at the converged q — a
 force evaluation, not a solve; dR/dq comes from the element Hessians.
-Used by :meth:`panto_mj.forward.Forward.jacobian` (elastic grid points) and
-:func:`panto_mj.history.history_jacobian` (increment by increment).
+Used by :meth:`panto_mj.identify.forward.Forward.jacobian` (elastic grid points) and
+:func:`panto_mj.solve.history.history_jacobian` (increment by increment).
 """
 from __future__ import annotations
 
@@ -196,7 +196,7 @@ def _factor(K, where):
 
     Dense K: LAPACK getrf/getrs on a Fortran-ordered right-hand side (with
     threaded OpenBLAS on busy cores a C-ordered 86 × 4 solve took 3–8 ms
-    against 16 µs; measured); sparse K: :func:`panto_mj.solvers.factorize`.
+    against 16 µs; measured); sparse K: :func:`panto_mj.solve.solvers.factorize`.
     """
     if isinstance(K, np.ndarray):
         lu, piv, info = lapack.dgetrf(K)

@@ -11,7 +11,7 @@ library), ``spec`` (the MjSpec), ``files`` (MJCF at full precision, scene),
 built with), ``cache`` (compiled ``.mjb`` of large MJCF files), ``batch``
 (many stiffness sets through ``mujoco.rollout``).
 
-The names of the former ``panto_mj.mjcf`` module are re-exported here.
+The names of the former ``panto_mj.twin`` module are re-exported here.
 """
 from .files import to_xml, write_improved_model, write_model, write_scene
 from .options import (FORMAT, LAYOUTS, TEXT_NAME, Dynamics, MjcfError, VisualOptions, apply_dynamics,

@@ -376,7 +376,7 @@ def check(source, *, points: int = 20, lam_min: float = 0.1, tol_R_rel: float = 
         Tolerance on max |R_mj − R_ref| / R_ref(λ = 1).
     tol_xy_mm, tol_gap_mm : float
         Tolerances on main-node position error and on loop gaps, mm.
-    sim_options : :class:`~panto_mj.quasistatic.SimOptions`, optional
+    sim_options : :class:`~panto_mj.twin.quasistatic.SimOptions`, optional
     reference_method : {'newton', 'riks'}
         Reference solver (falls back to 'riks' if Newton fails).
     """

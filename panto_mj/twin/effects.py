@@ -1,13 +1,13 @@
 """MJCF form of the effects library (:mod:`panto_mj.model.effects`).
 
-Effects (:mod:`panto_mj.effects`).  :class:`~panto_mj.laws.Exponential`
+Effects (:mod:`panto_mj.model.effects`).  :class:`~panto_mj.model.laws.Exponential`
 k(e^{cx} − 1 − cx)/c² → (k, k·c/2, k·c²/6), its Taylor series to x⁴ (energy
 error k·c³x⁵/120 + O(x⁶) per element).  Grip compliance (a
-:class:`~panto_mj.terms.Tie` from the machine's point to the right grip):
+:class:`~panto_mj.model.terms.Tie` from the machine's point to the right grip):
 the actuated slide ``grip_x`` moves a body ``grip_machine`` and the grip
 body rides on it through a second x-slide named after the tie (``g<f>_0``,
-stiffness k_g).  Pivot viscosity (:class:`~panto_mj.dissipative.ViscousAngle`)
-and pivot friction (:class:`~panto_mj.dissipative.PrandtlAngle` in parallel,
+stiffness k_g).  Pivot viscosity (:class:`~panto_mj.model.dissipative.ViscousAngle`)
+and pivot friction (:class:`~panto_mj.model.dissipative.PrandtlAngle` in parallel,
 kind 'f') become fixed tendons ``v<f>_<e>`` / ``f<f>_<e>`` over the same
 hinges as the pivot spring, with ``damping`` c or ``frictionloss`` τ_f = k·x_y
 and no stiffness (MuJoCo's frictionloss is a regularised dry friction,
@@ -77,12 +77,12 @@ class EffectCarriers:
         joint damping from the dofs' stiffness, :func:`apply_dynamics`, tendon
         damping it leaves alone).  The tendon's stiffness is 0.
 
-        * :class:`~panto_mj.dissipative.ViscousAngle`: damping c (N·mm·s/rad),
+        * :class:`~panto_mj.model.dissipative.ViscousAngle`: damping c (N·mm·s/rad),
           the torque c·dΔ/dt.  The reference solves it by backward Euler
           (incremental potential ½(c/Δt)(Δ − Δₙ₋₁)²); MuJoCo's damping acts on
           the velocity within its own (implicit) integrator, so the two agree
           as Δt → 0 and for the same time history, not step by step.
-        * :class:`~panto_mj.dissipative.PrandtlAngle` in parallel with the pivot
+        * :class:`~panto_mj.model.dissipative.PrandtlAngle` in parallel with the pivot
           spring (dry friction, kind 'f'): frictionloss τ_f = k·x_y (N·mm).
           MuJoCo's frictionloss is a *regularised* dry friction (a soft
           constraint on the velocity) without the stick spring k of the

@@ -88,7 +88,7 @@ class Dynamics:
         Extra armature grip_armature·h²·kp on the grip slide (kp its servo gain).
     constraint_timeconst_s : float
         ``solref`` time constant of the connects, s; small, so that a connect's
-        steady-state gap is exactly regulariser × force (see :mod:`panto_mj.quasistatic`).
+        steady-state gap is exactly regulariser × force (see :mod:`panto_mj.twin.quasistatic`).
     solver_iterations : int
         ``opt.iterations`` (also caps the iterative metric solve).
     solver_tolerance : float

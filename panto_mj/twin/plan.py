@@ -17,7 +17,7 @@ on a free planar root (slide x, slide y, hinge z).  Layouts:
 * ``fiber``: one tree per fiber, connects at the pivots (deep trees);
 * ``forest``: one tree per fiber segment.
 
-The clamp points of :mod:`panto_mj.lattice` are sites on the grip bodies.
+The clamp points of :mod:`panto_mj.model.lattice` are sites on the grip bodies.
 """
 from __future__ import annotations
 

@@ -7,7 +7,7 @@ Mapping.  Every spring carrier (joint or tendon) is named after its element,
 (shared numbering) and ``P<i>`` for model point i, with ``_c<n>`` for extra
 copies; a ``<custom><text name="panto_mj">`` element holds JSON metadata
 (lattice, grip travel, families and laws).  :func:`read_twin` reads it all
-back from any MJCF of this form; :mod:`panto_mj.calibrate` turns it back
+back from any MJCF of this form; :mod:`panto_mj.twin.calibrate` turns it back
 into stiffnesses.  Write files with :func:`write_model` / :func:`to_xml`:
 ``MjSpec.to_xml`` alone keeps only 6 significant digits.
 """

@@ -213,7 +213,7 @@ class SimResult:
         return self.X[:, : self.twin.lattice.n_main]
 
     def to_recording(self, description: str = ""):
-        """A :class:`panto_mj.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
+        """A :class:`panto_mj.io.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
         from .read import twin_test
         test = twin_test(self.twin)
         return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R,

@@ -8,19 +8,19 @@ otherwise a fixed tendon with coefficients ±1 over the hinges of the two
 paths.  Every axial spring (Eq. 2) is a slide stiffness.  Spring laws map to
 MuJoCo's cubic stiffness polynomial f(x) = k₁x + k₂x² + k₃x³ (energy
 k₁x²/2 + k₂x³/3 + k₃x⁴/4; checked by experiment): quadratic → (k, 0, 0),
-:class:`~panto_mj.laws.Polynomial` → (k, k·c3, k·c4) — both exact — and the
+:class:`~panto_mj.model.laws.Polynomial` → (k, k·c3, k·c4) — both exact — and the
 cosine law k(1 − cos x) → (k, 0, −k/6), its Taylor expansion to x⁴ (energy
 error ≤ k·x⁶/720 per joint; 4e-6 of R on the paper specimen).
 ``mj_energyPos`` is then the model's energy (:func:`energy_check`).
 
-Effects (:mod:`panto_mj.effects`).  :class:`~panto_mj.laws.Exponential`
+Effects (:mod:`panto_mj.model.effects`).  :class:`~panto_mj.model.laws.Exponential`
 k(e^{cx} − 1 − cx)/c² → (k, k·c/2, k·c²/6), its Taylor series to x⁴ (energy
 error k·c³x⁵/120 + O(x⁶) per element).  Grip compliance (a
-:class:`~panto_mj.terms.Tie` from the machine's point to the right grip):
+:class:`~panto_mj.model.terms.Tie` from the machine's point to the right grip):
 the actuated slide ``grip_x`` moves a body ``grip_machine`` and the grip
 body rides on it through a second x-slide named after the tie (``g<f>_0``,
-stiffness k_g).  Pivot viscosity (:class:`~panto_mj.dissipative.ViscousAngle`)
-and pivot friction (:class:`~panto_mj.dissipative.PrandtlAngle` in parallel,
+stiffness k_g).  Pivot viscosity (:class:`~panto_mj.model.dissipative.ViscousAngle`)
+and pivot friction (:class:`~panto_mj.model.dissipative.PrandtlAngle` in parallel,
 kind 'f') become fixed tendons ``v<f>_<e>`` / ``f<f>_<e>`` over the same
 hinges as the pivot spring, with ``damping`` c or ``frictionloss`` τ_f = k·x_y
 and no stiffness (MuJoCo's frictionloss is a regularised dry friction,

@@ -5,13 +5,13 @@ A *history* (:class:`History`) is a sequence of states of one lattice: every
 point's position (mm), the load factor λ, the grip travel u (mm), the
 reaction R (N) and the strain energy of every link (N·mm).  It comes from
 
-* a reference path (:class:`panto_mj.reference.PathResult`), re-solved on
+* a reference path (:class:`panto_mj.solve.reference.PathResult`), re-solved on
   the λ values asked for when they are not on its grid;
 * a MuJoCo twin (``model.xml`` from :mod:`panto_mj.twin`), simulated
-  quasi-statically by :mod:`panto_mj.quasistatic`; link energies are those
+  quasi-statically by :mod:`panto_mj.twin.quasistatic`; link energies are those
   of the reference model with every element's stiffness read back from the
   twin's spring, at the simulated positions;
-* a recording (:mod:`panto_mj.recording`): tracked main nodes are posed at
+* a recording (:mod:`panto_mj.io.recording`): tracked main nodes are posed at
   their recorded positions, every other point (untracked nodes, intermediate
   joints) comes from the reference model at that state with the tracked
   nodes pinned; R is the recorded force.
@@ -111,7 +111,7 @@ def _lattice_text(lat: Lattice) -> str:
 
 # ---------------------------------------------------------------- reference paths
 def history_from_path(path, lams=None) -> History:
-    """A history from a reference :class:`~panto_mj.reference.PathResult`.
+    """A history from a reference :class:`~panto_mj.solve.reference.PathResult`.
 
     ``lams`` (load factors) selects the states; those not on the path's grid
     (within 1e-9) are solved again with the path's model (Riks from λ = 0).
@@ -173,7 +173,7 @@ def _twin_model(tw):
 
 
 def history_from_simulation(sim, name: str = "") -> History:
-    """A history from a quasi-static MuJoCo run (:class:`panto_mj.quasistatic.SimResult`).
+    """A history from a quasi-static MuJoCo run (:class:`panto_mj.twin.quasistatic.SimResult`).
 
     Points that did not produce a state (an unstable run) are dropped.
     """
@@ -250,7 +250,7 @@ def _pinned(model, pts, P):
 
 def history_from_recording(rec, samples=None, stiffness=None, u_max: float | None = None,
                            stiffness_from: str = "given") -> History:
-    """A history from a recording (:class:`panto_mj.recording.Recording`).
+    """A history from a recording (:class:`panto_mj.io.recording.Recording`).
 
     Parameters
     ----------

@@ -97,7 +97,7 @@ class LatticeRenderer:
         self.lut = (matplotlib.colormaps[style.cmap](np.linspace(0, 1, 256))[:, :3]).astype(np.float32)
         self.backend = None
         self._ctx = self._con = None
-        # fiber layer of every link: +45° fibers on top (as in panto_mj.mjcf)
+        # fiber layer of every link: +45° fibers on top (as in panto_mj.twin)
         z = []
         X0 = lattice.X0
         for nodes in lattice.fibers:

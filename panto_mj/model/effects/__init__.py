@@ -1,4 +1,4 @@
-"""The library of physics the base model leaves out (see :mod:`panto_mj.effects.base`).
+"""The library of physics the base model leaves out (see :mod:`panto_mj.model.effects.base`).
 
 Each effect is one small module; :data:`EFFECTS` maps names to factories.
 """
