@@ -16,7 +16,20 @@ from ..errors import InputError
 from ..model.assembly import Model
 from .solvers import LinearSolver, NewtonOptions, Status, Trace, newton, newton_path, riks_path
 
-__all__ = ["PathResult", "solve_path", "SolveError"]
+__all__ = ["PathResult", "solve_path", "SolveError", "write_curve_csv"]
+
+
+def write_curve_csv(path, curve) -> None:
+    """Write a path's columns lam, u_mm, R_N (N), Ea_Nmm, Eb_Nmm, Es_Nmm (N·mm), one row per point.
+
+    ``curve`` is anything with those arrays as ``lam``, ``u_mm``, ``R``, ``Ea``,
+    ``Eb``, ``Es`` (the reference path, a MuJoCo run, a path through rupture).
+    """
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["lam", "u_mm", "R_N", "Ea_Nmm", "Eb_Nmm", "Es_Nmm"])
+        for row in zip(curve.lam, curve.u_mm, curve.R, curve.Ea, curve.Eb, curve.Es):
+            w.writerow([f"{v:.10g}" for v in row])
 
 
 class SolveError(RuntimeError):
@@ -83,11 +96,7 @@ class PathResult:
 
     def write_csv(self, path) -> None:
         """Columns lam, u_mm, R_N, Ea_Nmm, Eb_Nmm, Es_Nmm; one row per point."""
-        with open(path, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["lam", "u_mm", "R_N", "Ea_Nmm", "Eb_Nmm", "Es_Nmm"])
-            for row in zip(self.lam, self.u_mm, self.R, self.Ea, self.Eb, self.Es):
-                w.writerow([f"{v:.10g}" for v in row])
+        write_curve_csv(path, self)
 
 
 def _collect(model, us, lams, its, res, status, message, method, trace):

@@ -32,6 +32,7 @@ import numpy as np
 
 from ..model.rupture import RuptureError, bound_criteria, break_elements, carries_load, extend_positions
 from ..model.rupture.criteria import axial_family
+from ..solve.reference import write_curve_csv
 from ..solve.rupture_events import RuptureEvent, describe
 from ..solve.rupture_locate import Probe, secant_point, shrink, worst
 from .options import dof_stiffness
@@ -118,12 +119,7 @@ class RuptureSimResult:
 
     def write_csv(self, path) -> None:
         """Columns lam, u_mm, R_N, Ea_Nmm, Eb_Nmm, Es_Nmm, as the reference path's CSV."""
-        import csv
-        with open(path, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["lam", "u_mm", "R_N", "Ea_Nmm", "Eb_Nmm", "Es_Nmm"])
-            for row in zip(self.lam, self.u_mm, self.R, self.Ea, self.Eb, self.Es):
-                w.writerow([f"{v:.10g}" for v in row])
+        write_curve_csv(path, self)
 
 
 class _Stop(Exception):

@@ -151,13 +151,7 @@ class SpringCarriers:
             elif isinstance(fam, Angle):
                 for e, (a, b, c, d) in enumerate(fam.quads):
                     w = f"{where}, element {e}"
-                    B1, B2 = self._vector_carrier(a, b, w), self._vector_carrier(c, d, w)
-                    coef = {}
-                    for h in self.hinges[B2]:
-                        coef[h] = coef.get(h, 0.0) + 1.0
-                    for h in self.hinges[B1]:
-                        coef[h] = coef.get(h, 0.0) - 1.0
-                    coef = {h: v for h, v in coef.items() if v != 0.0}
+                    coef = self._angle_coef(a, b, c, d, w)
                     if not coef:
                         raise MjcfError(f"{w}: both vectors move rigidly together; the spring stores no energy")
                     e1, e2 = X0[b] - X0[a], X0[d] - X0[c]
