@@ -19,7 +19,8 @@ ratio reaches 1 inside an increment [λ_a, λ_b]:
    singular tangent;
 3. **cascade** — while some intact element's ratio is ≥ 1 in the new state,
    the one with the largest ratio breaks and the state is re-solved, all at
-   the same u: one event, its elements in break order;
+   the same u: one event, its elements in break order
+   (:func:`~panto_mj.solve.rupture_cascade.cascade`, shared with the MuJoCo run);
 4. go on to λ_b and beyond.
 
 Loose fragments: after each break, the points of every piece with no
@@ -43,6 +44,7 @@ from ..model.rupture import (RuptureError, anchor_free_fragments, bound_criteria
                              extend_positions)
 from .reference import PathResult
 from .relax import descend, equilibrium
+from .rupture_cascade import cascade
 from .rupture_events import RuptureEvent
 from .rupture_locate import Probe, secant_point, shrink, worst
 from .solvers import LinearSolver, NewtonOptions, Status
@@ -189,30 +191,20 @@ class _Run:
         ev0, E0 = self.energy(q, lam)
         self.record(lam, q, r.iterations, r.residual, "before")
         row_before = len(self.rows) - 1
-        elements = []
-        first = True
-        while True:
-            rs = self.ratios(self.M, q, lam)
-            if first:
-                value = rs[ci][e]
-            else:
-                value, ci, e = self.worst(rs)
-                if value < 1.0:
-                    break
-            c = self.crit[ci]
-            X = self.M.positions(q, lam)
-            info = c.describe_element(self.intact.lattice, e)
-            info.update(criterion=c.criterion, unit=c.unit, value=float(c.measure(self.M, X)[e]),
-                        threshold=float(c.thresholds[e]), ratio=float(value))
-            elements.append(info)
-            q = self.apply_break(c.target, e, q, lam)
-            d = descend(self.M, q, lam, self.opts)
+        state = {"q": q}
+
+        def break_and_settle(target, e, info):
+            qn = self.apply_break(target, e, state["q"], lam)
+            d = descend(self.M, qn, lam, self.opts)
             if d.status is not Status.CONVERGED:
                 raise _Stop(d.status, f"no equilibrium after breaking {info['kind']} {info['nodes']} "
                                       f"at u = {lam * self.M.u_max:.6g} mm (|s| = {d.residual:.3g})")
-            q, first = d.u, False
-            if len(elements) >= self.ropts.max_cascade:
-                break
+            state["q"] = d.u
+
+        elements = cascade(self.crit, self.intact.lattice, (ci, e), lambda: self.ratios(self.M, state["q"], lam),
+                           lambda: self.M.positions(state["q"], lam), lambda: self.M, break_and_settle,
+                           self.ropts.max_cascade)
+        q = state["q"]
         ev1, E1 = self.energy(q, lam)
         self.record(lam, q, 0, float(np.max(np.abs(ev1.s))) if len(ev1.s) else 0.0, "after")
         self.events.append(RuptureEvent(len(self.events) + 1, float(lam), float(lam * self.M.u_max), ev0.R, ev1.R,

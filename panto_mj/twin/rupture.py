@@ -33,6 +33,7 @@ import numpy as np
 from ..model.rupture import RuptureError, bound_criteria, break_elements, carries_load, extend_positions
 from ..model.rupture.criteria import axial_family
 from ..solve.reference import write_curve_csv
+from ..solve.rupture_cascade import cascade
 from ..solve.rupture_events import RuptureEvent, describe
 from ..solve.rupture_locate import Probe, secant_point, shrink, worst
 from .options import dof_stiffness
@@ -351,24 +352,14 @@ class _Run:
         self.solve_from(plo.state, plo.u, u, phi.state, phi.u)
         R0, E0 = self.sim.reaction(), self.energy()
         self.record(u, "before")
-        elements, first = [], True
-        while True:
-            rs = self.ratios()
-            if first:
-                value = rs[ci][e]
-            else:
-                value, ci, e = self.worst(rs)
-                if value < 1.0:
-                    break
-            c = self.crit[ci]
-            info = c.describe_element(self.intact.lattice, e)
-            info.update(criterion=c.criterion, unit=c.unit, value=float(c.measure(self.M, self.model_positions())[e]),
-                        threshold=float(c.thresholds[e]), ratio=float(value))
-            elements.append(info)
-            self.apply_break(c.target, e)
+
+        def break_and_settle(target, e, info):
+            self.apply_break(target, e)
             self.sim.d.qvel[:] = 0.0
             self.settle(u, self.sim.R, max_steps=self.drop_steps)
-            first = False
+
+        elements = cascade(self.crit, self.intact.lattice, (ci, e), self.ratios, self.model_positions,
+                           lambda: self.M, break_and_settle)
         if self.sim.tau > self.o.tau_s:          # the drop needed heavy damping; the next points may not
             self.sim.set_tau(self.o.tau_s)
         R1, E1 = self.sim.reaction(), self.energy()
