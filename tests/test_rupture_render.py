@@ -137,5 +137,67 @@ def test_render_of_a_mujoco_rupture_recording_draws_it_as_a_recording(tmp_path, 
     err = capsys.readouterr().err
     if code == 2 and "MUJOCO_GL" in err:  # pragma: no cover - no OpenGL
         pytest.skip("no OpenGL backend")
-    assert code == 0 and "broken elements are not shown" in err
+    assert code == 0 and "broken elements are not shown" in err and "NAME.states.npz" in err
     assert len(list((tmp_path / "r").glob("frame_*.png"))) == 2
+
+
+def _mujoco_run():
+    """The specimen's Weibull pivots (as _specimen_path) broken by the MuJoCo twin."""
+    from panto_mj.twin.rupture import simulate_rupture
+    from panto_mj.twin.results import SimOptions
+    m = with_rupture(build_model(Lattice(6, 1, 13.0, 4), (6.5, 2.0, 2.2), u_max=40.0),
+                     PivotRupture("angle", threshold=0.55, distribution="weibull", modulus=6, seed=1))
+    return simulate_rupture(m, SimOptions(points=40))
+
+
+def test_mujoco_run_through_rupture_draws_its_breaks_like_the_reference(tmp_path):
+    """The MuJoCo states (every point, the broken pivots' layers apart) through the states file give the
+    reference's picture: same broken elements at the same rows' u, layer points within 0.05 mm."""
+    from panto_mj.io.rupture_states import read_states, states_path, write_states
+    from panto_mj.viz.rupture_history import history_from_states
+    mj, ref = _mujoco_run(), _specimen_path()
+    p = write_states(mj, states_path(tmp_path / "sim.csv"))
+    st = read_states(p, mj.lattice)
+    h = history_from_states(mj.lattice, st, [ev.to_dict() for ev in mj.events])
+    hr = history_from_rupture(ref)
+    assert [e["index"] for ev in mj.events for e in ev.elements] == [e["index"] for ev in ref.events
+                                                                      for e in ev.elements]
+    for em, er in zip(mj.events, ref.events):
+        km, kr = em.row_after, er.row_after
+        assert np.array_equal(h.broken_pivots[km], hr.broken_pivots[kr])
+        layer = h.broken_pivots[km][h.broken_pivots[km] >= 0]
+        assert len(layer) and np.abs(h.X[km, layer] - hr.X[kr, layer]).max() < 0.05      # mm
+        assert np.abs(h.X[km, :h.lattice.n_nodes] - hr.X[kr, :h.lattice.n_nodes]).max() < 0.05
+    assert h.broken_pivots[mj.events[0].row_before].max() == -1
+    # the link energies (model side, springs as at each row) add up to MuJoCo's own spring energies
+    assert np.abs(st["link_energy_Nmm"].sum(1) - (mj.Ea + mj.Eb + mj.Es)).max() < 1e-4 * np.max(mj.Ea + mj.Eb + mj.Es)
+    # a states file of another run (fewer rows than its events name) is refused
+    bad = dict(st, u_mm=st["u_mm"][:3], lam=st["lam"][:3], R_N=st["R_N"][:3], tags=st["tags"][:3],
+               link_energy_Nmm=st["link_energy_Nmm"][:3], X_mm=st["X_mm"][:3])
+    with pytest.raises(ValueError, match="not of one run"):
+        history_from_states(mj.lattice, bad, [ev.to_dict() for ev in mj.events])
+
+
+def test_render_cli_draws_the_breaks_of_a_mujoco_rupture_recording(tmp_path, capsys):
+    from panto_mj.cli._rupture import write_events
+    from panto_mj.io.recording import write_recording
+    from panto_mj.io.rupture_states import states_path, write_states
+    mj = _mujoco_run()
+    write_recording(mj.to_recording(), tmp_path / "sim")
+    write_events(mj.events, tmp_path / "sim.csv", {"solver": "mujoco"})
+    write_states(mj, states_path(tmp_path / "sim.csv"))
+    code = main(["render", str(tmp_path / "sim.csv"), "--out", str(tmp_path / "r"), "--frames", "8",
+                 "--size", "320x200", "--format", "png", "--quiet"])
+    err = capsys.readouterr().err
+    if code == 2 and "MUJOCO_GL" in err:  # pragma: no cover - no OpenGL
+        pytest.skip("no OpenGL backend")
+    assert code == 0 and "not shown" not in err
+    from PIL import Image
+    frames = sorted((tmp_path / "r").glob("frame_*.png"))
+    assert len(frames) == max(8, 2 * len(mj.events))
+    first, last = (np.asarray(Image.open(f).convert("RGB")) for f in (frames[0], frames[-1]))
+    assert len(_magenta(first)) == 0 and len(_magenta(last)) > 20
+    # a damaged states file is refused in one line
+    states_path(tmp_path / "sim.csv").write_bytes(b"not a zip")
+    assert main(["render", str(tmp_path / "sim.csv"), "--out", str(tmp_path / "r2"), "--quiet"]) == 2
+    assert "states file" in capsys.readouterr().err

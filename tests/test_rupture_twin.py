@@ -102,6 +102,7 @@ def test_simulate_command_with_rupture_writes_recording_and_events(tmp_path, cap
     from panto_mj.io.recording import read_recording
     rec = read_recording(out)
     assert (tmp_path / "sim.events.csv").exists() and (tmp_path / "sim.events.json").exists()
+    assert (tmp_path / "sim.states.npz").exists()
     text = capsys.readouterr().out
     assert "pivot" in text
     ev = __import__("json").loads((tmp_path / "sim.events.json").read_text())["events"]

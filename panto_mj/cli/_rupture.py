@@ -61,7 +61,7 @@ def rupture_source(curve):
     except (OSError, ValueError) as exc:
         raise UserError(f"{p}: cannot read the rupture events ({exc})") from None
     if isinstance(d, dict) and d.get("solver") == "mujoco" and isinstance(d.get("events"), list):
-        return d                                   # a recording of panto-mj simulate through rupture
+        return d                                   # a recording of panto-mj simulate through rupture (see states_history)
     if not isinstance(d, dict) or not isinstance(d.get("rebuild"), dict):
         raise UserError(f"{p}: no 'rebuild' record (written by an older panto-mj reference, or by simulate); "
                         f"run panto-mj reference --pivot-rupture/--fiber-rupture ... --out {curve} again")
@@ -157,6 +157,8 @@ def run_simulate(args, criteria) -> int:
     meta = {"specimen": model.lattice.spec(), "criteria": labels, "tol_mm": args.event_tol,
             "status": res.status.value, "message": res.message, "solver": "mujoco"}
     paths += write_events(res.events, f"{stem}.csv", meta)
+    from ..io.rupture_states import states_path, write_states
+    paths.append(write_states(res, states_path(f"{stem}.csv")))      # every point, to draw the breaks
     if args.plot:
         from ..viz.plots import save
         from ..viz.sawtooth import sawtooth
@@ -166,3 +168,16 @@ def run_simulate(args, criteria) -> int:
     if not res.ok:
         raise UserError(f"the run stopped early: {res.message}")
     return 0
+
+
+def states_history(curve, d, frames, lambdas):
+    """(frames, montage) Histories of a ``panto-mj simulate`` recording through rupture, from the states file
+    beside it (every point, layers apart) and its events ``d``; None when there is no states file."""
+    from ..io.recording import read_recording
+    from ..io.rupture_states import read_states, states_path
+    from ..viz.rupture_history import states_histories
+    p = states_path(curve)
+    if not p.exists():
+        return None
+    lat = read_recording(curve).lattice
+    return states_histories(lat, read_states(p, lat), d["events"], frames, lambdas)

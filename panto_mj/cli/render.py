@@ -88,15 +88,20 @@ def _stiffness(args, source):
 
 def _rupture_path(args, src):
     """A curve NAME.csv of ``panto-mj reference`` through rupture (NAME.events.json beside it), re-solved."""
-    from ._rupture import rupture_path_from_record, rupture_source
+    from ._rupture import rupture_path_from_record, rupture_source, states_history
     d = rupture_source(src)
     if d is None:
         return None
-    if d.get("solver") == "mujoco":   # simulate's recording: drawn as a recording (posed by the intact model)
-        print(f"note: {src} is a MuJoCo recording through rupture: drawn as a recording, the broken elements "
-              f"are not shown (render the reference path of panto-mj reference with the same criteria)",
-              file=sys.stderr)
-        return None
+    if d.get("solver") == "mujoco":   # simulate's recording: its states file has every point, layers apart
+        if any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit:
+            raise UserError("--a/--b/--s, --params and --fit are for recordings; a MuJoCo run through rupture "
+                            "carries its own states (NAME.states.npz)")
+        hm = states_history(src, d, args.frames, _parse_lambdas(args.lambdas))
+        if hm is None:
+            print(f"note: {src} is a MuJoCo recording through rupture without its NAME.states.npz: drawn as a "
+                  f"recording, the broken elements are not shown (run panto-mj simulate again to write it)",
+                  file=sys.stderr)
+        return hm
     if any(v is not None for v in (args.a, args.b, args.s, args.params)) or args.fit:
         raise UserError("--a/--b/--s, --params and --fit are for recordings; a path through rupture carries "
                         "its own stiffnesses (in NAME.events.json)")

@@ -105,6 +105,13 @@ class RuptureSimResult:
     lam: np.ndarray = field(default=None)
     xy: np.ndarray = field(default=None, repr=False)   # (n, n_main, 2) main nodes as a camera sees them, mm
     lattice: object = field(default=None, repr=False)
+    X: np.ndarray = field(default=None, repr=False)    # (n, points, 2) every point of ``model``, mm (layers apart)
+    model: object = field(default=None, repr=False)    # the model as broken at the end
+    row_link_energy: np.ndarray = field(default=None, repr=False)   # (n, links) N·mm, springs as at each row
+
+    def link_energy(self, k: int) -> np.ndarray:
+        """Strain energy per link at row k, N·mm, with the springs intact at that row (as RupturePath's)."""
+        return self.row_link_energy[k]
 
     def to_recording(self, description: str = ""):
         """A recording (shared/recording-format.md) of the sawtooth: each event's u appears twice
@@ -303,7 +310,11 @@ class _Run:
         sim = self.sim
         split = element_energies(self.tw, sim.d)
         xy = self.tw.positions(sim.d)[: self.intact.lattice.n_main]   # a broken pivot: midway between layers
-        self.rows.append((u, sim.reaction(), split.get("a", 0.0), split.get("b", 0.0), split.get("s", 0.0), tag, xy))
+        mujoco.mj_kinematics(sim.m, sim.d)                             # xpos of this state (row 0: not stepped yet)
+        X = self.model_positions()                                     # every point of the model as broken now
+        E = self.M.link_energy(self.M.displacements(X), u / sim.u_max)
+        self.rows.append((u, sim.reaction(), split.get("a", 0.0), split.get("b", 0.0), split.get("s", 0.0), tag, xy,
+                          self.M, X, E))
 
     def energy(self):
         from .results import element_energies
@@ -421,6 +432,7 @@ def simulate_rupture(model, options: SimOptions = SimOptions(), tol_mm: float = 
     rows = run.rows
     message = message or f"all points settled, {len(run.events)} events"
     arr = lambda k: np.array([r[k] for r in rows])
+    X = np.array([extend_positions(r[8], r[7], run.M) for r in rows])
     return RuptureSimResult(arr(0), arr(1), arr(2), arr(3), arr(4), [r[5] for r in rows], run.events, status,
                             message, run.steps, time.perf_counter() - t0, lam=arr(0) / sim.u_max,
-                            xy=np.array([r[6] for r in rows]), lattice=model.lattice)
+                            xy=arr(6), lattice=model.lattice, X=X, model=run.M, row_link_energy=arr(9))

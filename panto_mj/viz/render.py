@@ -52,7 +52,9 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
         See :func:`load_history` (a path is ``model.xml`` or a recording); a
         :class:`~panto_mj.solve.rupture_path.RupturePath` goes through
         :func:`~panto_mj.viz.rupture_history.rupture_histories` (broken elements drawn,
-        frames before and after every event, the montage one panel per event).
+        frames before and after every event, the montage one panel per event), and so does
+        the MuJoCo run's :class:`~panto_mj.twin.rupture.RuptureSimResult`; a pair
+        (frames History, montage History) is drawn as given.
     outdir : path
         Folder (created).
     frames : int
@@ -97,8 +99,11 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
         _check_mp4()
     t0 = time.perf_counter()
     from ..solve.rupture_path import RupturePath
-    if isinstance(source, RupturePath):   # every event before and after its drop, one montage panel per event
-        hist, mont = rupture_histories(source, frames, lambdas)
+    from ..twin.rupture import RuptureSimResult
+    if isinstance(source, (RupturePath, RuptureSimResult)):   # every event before and after its drop,
+        hist, mont = rupture_histories(source, frames, lambdas)  # one montage panel per event
+    elif isinstance(source, tuple) and len(source) == 2 and all(isinstance(h, History) for h in source):
+        hist, mont = source                                      # frames and montage chosen by the caller
     else:
         hist, mont = load_history(source, frames, lambdas, stiffness, u_max, progress, stiffness_from)
     t1 = time.perf_counter()

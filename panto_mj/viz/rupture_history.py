@@ -15,7 +15,7 @@ import numpy as np
 
 from .history import History, _fmt_stiffness, _lattice_text
 
-__all__ = ["history_from_rupture", "rupture_histories", "broken_at_rows"]
+__all__ = ["history_from_rupture", "rupture_histories", "broken_at_rows", "history_from_states", "states_histories"]
 
 
 def _what(elements) -> str:
@@ -80,6 +80,29 @@ def history_from_rupture(res) -> History:
     return History(lat, np.asarray(res.X), np.asarray(res.lam, float), np.asarray(res.u_mm, float),
                    np.asarray(res.R, float), E, src, {"kind": "rupture", "tags": tags},
                    pairs=_pairs(model), broken_links=links, broken_pivots=pivots, notes=notes)
+
+
+def history_from_states(lattice, states, events, source="MuJoCo twin through rupture") -> History:
+    """A History from a states file (:func:`panto_mj.io.rupture_states.read_states`) and the event dicts
+    of its events JSON (each with row_after and its elements)."""
+    n = len(states["u_mm"])
+    if any(not (0 <= int(ev["row_before"]) < n and 0 <= int(ev["row_after"]) < n) for ev in events):
+        from ..errors import InputError
+        raise InputError(f"the events name rows beyond the {n} rows of the states file: the two files are "
+                         f"not of one run")
+    layer = {int(c): int(p) for c, p in states["layers"]}
+    links, pivots = _broken(lattice, n, events, layer)
+    return History(lattice, np.asarray(states["X_mm"], float), np.asarray(states["lam"], float),
+                   np.asarray(states["u_mm"], float), np.asarray(states["R_N"], float),
+                   np.asarray(states["link_energy_Nmm"], float),
+                   f"{source}, {len(events)} events · {_lattice_text(lattice)}",
+                   {"kind": "rupture", "tags": list(states["tags"])}, pairs=np.asarray(states["pairs"], int),
+                   broken_links=links, broken_pivots=pivots, notes=_notes(n, events))
+
+
+def states_histories(lattice, states, events, frames: int = 50, lambdas=()):
+    """(frames History, montage History) of a states file, as :func:`rupture_histories`."""
+    return _select(history_from_states(lattice, states, events), events, frames, lambdas)
 
 
 def rupture_histories(res, frames: int = 50, lambdas=()):
