@@ -13,23 +13,8 @@ cosine law k(1 − cos x) → (k, 0, −k/6), its Taylor expansion to x⁴ (ener
 error ≤ k·x⁶/720 per joint; 4e-6 of R on the paper specimen).
 ``mj_energyPos`` is then the model's energy (:func:`energy_check`).
 
-Effects (:mod:`panto_mj.model.effects`).  :class:`~panto_mj.model.laws.Exponential`
-k(e^{cx} − 1 − cx)/c² → (k, k·c/2, k·c²/6), its Taylor series to x⁴ (energy
-error k·c³x⁵/120 + O(x⁶) per element).  Grip compliance (a
-:class:`~panto_mj.model.terms.Tie` from the machine's point to the right grip):
-the actuated slide ``grip_x`` moves a body ``grip_machine`` and the grip
-body rides on it through a second x-slide named after the tie (``g<f>_0``,
-stiffness k_g).  Pivot viscosity (:class:`~panto_mj.model.dissipative.ViscousAngle`)
-and pivot friction (:class:`~panto_mj.model.dissipative.PrandtlAngle` in parallel,
-kind 'f') become fixed tendons ``v<f>_<e>`` / ``f<f>_<e>`` over the same
-hinges as the pivot spring, with ``damping`` c or ``frictionloss`` τ_f = k·x_y
-and no stiffness (MuJoCo's frictionloss is a regularised dry friction,
-without the reference's stick spring; its damping acts on the velocity where
-the reference takes backward-Euler increments).  Not expressible, raising
-:class:`MjcfError` with what would be needed: plasticity (PrandtlAngle as the
-pivot spring: MuJoCo 4.0.1's ``springyield`` flows at a yield that depends on
-the time step and damping, measured), pivot compliance (layer points on
-their own bodies), any other law or family.
+Effects (:mod:`panto_mj.model.effects`) and what of them MJCF cannot express:
+:mod:`panto_mj.twin.effects`.
 """
 from __future__ import annotations
 
