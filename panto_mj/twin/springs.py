@@ -112,7 +112,9 @@ class SpringCarriers:
                     f"is a yield angle, but its plastic flow depends on the time step and damping "
                     f"(measured: hinge k = 10, springyield 0.1 rad yields at 0.38 N·mm with damping 1 and "
                     f"h = 1 ms, 0.78 with damping 5, 0.58 with h = 0.5 ms), not the rate-independent "
-                    f"Prandtl element k·min(|x|, x_y); it would need a rate-independent plastic spring")
+                    f"Prandtl element k·min(|x|, x_y); MuJoCo 4.1.0 is no closer (a hinge k = 10, springyield "
+                    f"0.1 rad, servo-driven to ±0.4 rad in 4 s: spring torque ≤ 0.0175 N·mm for damping "
+                    f"0.01–5 and h = 0.5–1 ms, where k·x_y = 1); it would need a rate-independent plastic spring")
             if isinstance(fam, (ViscousAngle, PrandtlAngle)):
                 self._dissipative(fi, fam, where)
                 continue
