@@ -5,6 +5,7 @@ Write files with :func:`write_model` / :func:`to_xml`: ``MjSpec.to_xml`` alone k
 from __future__ import annotations
 
 import os
+import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -33,10 +34,24 @@ def _to_xml(spec: mujoco.MjSpec) -> tuple[str, mujoco.MjModel]:
     bodies, joints, sites and tendons are re-written here from the spec's own
     values (``repr`` of each double), and the geoms' compiled placements, so a
     file compiles to the spec's model bit for bit.  Returns the text and that model.
+
+    The spec is compiled once: ``MjSpec.to_xml`` would compile it again (MuJoCo's
+    Python binding does, 2.5 s at 60×10, almost all in ``mj_setConst``), so the
+    text comes from ``MjSpec.to_file`` of the already compiled spec, which is
+    the same text (``tests/test_mjcf_speed.py``).
     """
     m = spec.compile()
-    root = ET.fromstring(spec.to_xml())
-    num = lambda v: " ".join(repr(float(x)) for x in np.atleast_1d(v))
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "model.xml")
+        spec.to_file(out)
+        root = ET.parse(out).getroot()
+
+    def num(v) -> str:
+        if isinstance(v, np.ndarray):
+            v = v.tolist()
+        elif not isinstance(v, (list, tuple)):
+            v = (v,)
+        return " ".join([repr(float(x)) for x in v])
 
     def put(el, obj, always, nonzero):
         """Write attributes ``always``, and ``nonzero`` where any of their values is not 0."""
@@ -44,35 +59,40 @@ def _to_xml(spec: mujoco.MjSpec) -> tuple[str, mujoco.MjModel]:
             el.set(a, num(getattr(obj, a)))
         for a in nonzero:
             v = getattr(obj, a)
-            if np.any(np.asarray(v) != 0):
+            if isinstance(v, np.ndarray):
+                v = v.tolist()
+            if any(x != 0 for x in (v if isinstance(v, (list, tuple)) else (v,))):
                 el.set(a, num(v))
     bodies, joints = named(spec, m)
     sites = {x.name: x for x in spec.sites if x.name}
     tendons = {t.name: t for t in spec.tendons if t.name}
+    gsize, gpos, gquat = m.geom_size.tolist(), m.geom_pos.tolist(), m.geom_quat.tolist()
+    gid = {m.geom(g).name: g for g in range(m.ngeom)}
     for el in root.iter():
         name = el.get("name")
         if name is None:
             continue
-        if el.tag == "body" and name in bodies:
+        tag = el.tag
+        if tag == "body" and name in bodies:
             b = bodies[name]
             el.set("pos", num(b.pos))
             el.set("quat", num(b.quat))
-        elif el.tag == "joint" and name in joints and el.get("joint") is None:
+        elif tag == "joint" and name in joints and el.get("joint") is None:
             put(el, joints[name], ("pos", "axis"), ("stiffness", "springref", "armature", "damping"))
-        elif el.tag == "site" and name in sites:
+        elif tag == "site" and name in sites:
             el.set("pos", num(sites[name].pos))
-        elif el.tag == "text" and el.text and el.get("data") is None:
+        elif tag == "text" and el.text and el.get("data") is None:
             el.set("data", el.text.strip())     # CDATA does not survive ElementTree
             el.text = None
-        elif el.tag == "fixed" and name in tendons:
+        elif tag == "fixed" and name in tendons:
             put(el, tendons[name], ("stiffness", "springlength"), ("damping", "frictionloss"))
-        elif el.tag == "geom":
+        elif tag == "geom":
             # the compiled placement and size (links are given by fromto): a reload compiles
             # to the same masses and inertias bit for bit, so the spec's model can seed the cache
-            g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, name)
-            for a, v in (("size", m.geom_size), ("pos", m.geom_pos), ("quat", m.geom_quat)):
-                if g >= 0 and el.get(a) is not None:
-                    el.set(a, num(v[g][:len(el.get(a).split())]))
+            g = gid.get(name, -1)
+            for a, v in (("size", gsize), ("pos", gpos), ("quat", gquat)):
+                if g >= 0 and (cur := el.get(a)) is not None:
+                    el.set(a, num(v[g][:len(cur.split())]))
     ET.indent(root, "  ")
     return ET.tostring(root, encoding="unicode") + "\n", m
 
