@@ -35,6 +35,12 @@ def add_arguments(p):
     p.add_argument("--beam", type=float, default=1.0, help="beam side drawn as capsule diameter, mm (default 1)")
     p.add_argument("--layer-gap", type=float, default=2.0,
                    help="distance between the planes of the two fiber families, mm (default 2)")
+    p.add_argument("--dynamics", choices=["fixed", "spectrum"], default="fixed",
+                   help="per-dof armature and damping: fixed (tau = 3e-5 s, zeta = 1, default) or chosen "
+                        "from the spectrum of the twin's constrained stiffness (slowest mode critically "
+                        "damped, down by --rho per step); `simulate --twin-dynamics` then uses them")
+    p.add_argument("--rho", type=float, default=0.3,
+                   help="with --dynamics spectrum: contraction per step of the slowest mode (default 0.3)")
     p.add_argument("--scene", action="store_true",
                    help="also write scene.xml (light, camera, includes the model) next to the model")
     p.add_argument("-o", "--out", required=True, help="MJCF file to write, e.g. model.xml")
@@ -42,7 +48,7 @@ def add_arguments(p):
 
 def run(args) -> int:
     from ..twin.files import write_model, write_scene
-    from ..twin.options import check_size, VisualOptions
+    from ..twin.options import check_size, Dynamics, VisualOptions
     from ..twin.spec import generate
     out = Path(args.out)
     if out.suffix.lower() != ".xml":
@@ -59,8 +65,11 @@ def run(args) -> int:
         v = getattr(args, k)
         if not v > 0:
             raise UserError(f"--{k} {v}: stiffness must be > 0 ({'N/mm' if k == 'a' else 'N·mm'})")
+    if not 0 < args.rho < 1:
+        raise UserError(f"--rho {args.rho}: the contraction per step must be between 0 and 1")
     spec = generate(lat, args.a, args.b, args.s, u_max=u_max, bending=args.bending, layout=args.layout, test=test,
-                    visual=VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap))
+                    visual=VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap),
+                    dynamics=Dynamics(rule=args.dynamics, rho=args.rho))
     write_model(spec, out)
     what = "" if test.kind == "bias_extension" else f"; test {test.label()}"
     print(f"{test.lattice(lat).describe()}{what}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm "

@@ -34,6 +34,9 @@ def add_arguments(p):
                         "or just move the grip and let the damped model follow")
     p.add_argument("--tau", type=float, default=TAU_S,
                    help=f"per-dof time scale of the damped dynamics, s (default {TAU_S:g})")
+    p.add_argument("--twin-dynamics", action="store_true",
+                   help="use the tau and zeta the model was generated with (e.g. `generate --dynamics "
+                        "spectrum`) instead of --tau and zeta = 1")
     p.add_argument("--progress", dest="progress", action="store_true", default=None,
                    help="progress bar on stderr (default: on for models with > 2000 dofs)")
     p.add_argument("--quiet", dest="progress", action="store_false", help="no progress bar")
@@ -53,13 +56,16 @@ def run(args) -> int:
     if args.u_max is not None and args.u_max == 0:
         raise UserError("--u-max 0: the grip must travel (mm)")
     criteria = rupture_criteria_from_args(args)
+    if criteria and args.twin_dynamics:
+        raise UserError("--twin-dynamics: rupture runs retune tau themselves (--tau); drop one of the two")
     if criteria:
         from ._rupture import run_simulate
         return run_simulate(args, criteria)
     tw = read_twin(args.model)
     progress = args.progress if args.progress is not None else tw.m.nv > 2000
     opts = SimOptions(points=args.points, u_max_mm=args.u_max, tol_N=args.tol, max_steps=args.max_steps,
-                      predictor=args.predictor, tau_s=args.tau, progress=progress)
+                      predictor=args.predictor, tau_s=args.tau, progress=progress,
+                      twin_dynamics=args.twin_dynamics)
     res = simulate(tw, opts)
     stem = Path(args.out)
     if stem.suffix in (".csv", ".json"):

@@ -16,15 +16,14 @@ import numpy as np
 
 from .options import _HINGE, Dynamics
 
-__all__ = ["joint_dynamics"]
+__all__ = ["joint_dynamics", "plan_dof_stiffness"]
 
 
-def joint_dynamics(plan, dyn: Dynamics, kp: float) -> dict:
-    """``{joint name: (armature, damping)}`` of every joint of ``plan`` (a :class:`~panto_mj.twin.plan._Plan`).
+def plan_dof_stiffness(plan, kp: float):
+    """(joint names, hinge mask, k_d, k_joint, k_tendon) of every joint of ``plan``, in the plan's order.
 
-    ``kp``: position gain of the grip actuator on ``grip_x``, N/mm.  Armature in
-    t (slides) or t·mm² (hinges), damping in N·s/mm or N·mm·s/rad; the rule is
-    :func:`~panto_mj.twin.options.apply_dynamics`'s, written per joint.
+    k_d is :func:`~panto_mj.twin.options.dof_stiffness` of the compiled twin, computed from the plan
+    (N/mm on slides, N·mm/rad on hinges); ``kp``: the grip servo gain, N/mm.
     """
     names, types = [], []
     for b in plan.bodies:
@@ -49,6 +48,19 @@ def joint_dynamics(plan, dyn: Dynamics, kp: float) -> dict:
     for sel in (hinge, ~hinge):
         pos = kd[sel & (kd > 0)]
         kd[sel & (kd <= 0)] = np.median(pos) if len(pos) else 1.0
+    return names, hinge, kd, kj, kt
+
+
+def joint_dynamics(plan, dyn: Dynamics, kp: float) -> dict:
+    """``{joint name: (armature, damping)}`` of every joint of ``plan`` (a :class:`~panto_mj.twin.plan._Plan`).
+
+    ``kp``: position gain of the grip actuator on ``grip_x``, N/mm.  Armature in
+    t (slides) or t·mm² (hinges), damping in N·s/mm or N·mm·s/rad; the rule is
+    :func:`~panto_mj.twin.options.apply_dynamics`'s, written per joint.
+    """
+    names, _hinge, kd, kj, kt = plan_dof_stiffness(plan, kp)
+    index = {n: i for i, n in enumerate(names)}
+    grip = index.get(plan.joint_spring["grip_x"][0] if "grip_x" in plan.joint_spring else "grip_x")
     h2 = dyn.timestep_s ** 2
     free = (kj <= 0) & (kt > 0)
     arm = kd * dyn.tau_s ** 2 + free * dyn.root_armature * h2 * kt

@@ -95,6 +95,18 @@ class Dynamics:
         ``opt.tolerance``.
     grip_kp_N_per_mm : float or None
         Position gain of the grip actuator, N/mm (None: 1000 × the largest axial stiffness).
+    rule : {'fixed', 'spectrum'}
+        'fixed': τ and ζ as given.  'spectrum': the generator replaces them from
+        the spectrum of the twin's constrained stiffness
+        (:mod:`panto_mj.twin.spectrum`): ζ = √λ_min critically damps the slowest
+        mode and τ = h·√λ_min·ρ/(1 − ρ) makes it decay by ``rho`` per step.
+    rho : float
+        Contraction per step of the slowest linear mode with rule 'spectrum' (0 < ρ < 1).
+        0.3 was chosen on bias extension of the specimen, 20×3 and 60×10 and
+        checked on eight held-out cases (other tests, lattices, stiffnesses:
+        ``benchmarks/spectrum.py``): as many or fewer steps in 6 of 8, 2–3 %
+        more in 2, every error ≤ 1.4e-5 of max R, and one case (20×3 point
+        load, Eq. 16 stiffnesses) that the hand-set τ = 3e-5 s, ζ = 1 does not settle.
     """
 
     timestep_s: float = 1.0
@@ -106,8 +118,14 @@ class Dynamics:
     solver_iterations: int = 200
     solver_tolerance: float = 1e-10
     grip_kp_N_per_mm: float | None = None
+    rule: str = "fixed"
+    rho: float = 0.3
 
     def __post_init__(self):
+        if self.rule not in ("fixed", "spectrum"):
+            raise MjcfError(f"dynamics rule = {self.rule!r}: use 'fixed' (tau_s, zeta as given) or 'spectrum'")
+        if not (np.isfinite(self.rho) and 0 < self.rho < 1):
+            raise MjcfError(f"dynamics rho = {self.rho!r}: the contraction per step must be in (0, 1)")
         for k in ("timestep_s", "tau_s", "constraint_timeconst_s", "solver_tolerance"):
             v = getattr(self, k)
             if not (np.isfinite(v) and v > 0):

@@ -50,6 +50,7 @@ How it is made fast and exact (each measured on the shipped models):
 from __future__ import annotations
 
 import copy
+import dataclasses
 import sys
 import time
 
@@ -88,6 +89,12 @@ class Simulator:
 
     def __init__(self, source, options: SimOptions = SimOptions()):
         tw = source if isinstance(source, Twin) else read_twin(source)
+        if options.twin_dynamics:
+            own = tw.meta.get("dynamics") or {}
+            if not ("tau_s" in own and "zeta" in own):
+                raise SimError("twin_dynamics: this twin's metadata records no dynamics (tau_s, zeta); "
+                               "regenerate it with `panto-mj generate` or set tau_s and zeta")
+            options = dataclasses.replace(options, tau_s=float(own["tau_s"]), zeta=float(own["zeta"]))
         self.opt = o = options
         m = self.m = copy.deepcopy(tw.m)
         self.tw = Twin(m, tw.meta, tw.lattice, tw.point_body, tw.point_site, tw.copies,
@@ -281,9 +288,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         With a per-point log; ``status`` NOT_SETTLED or UNSTABLE says which point failed.
     """
     if overrides:
-        import dataclasses
         options = dataclasses.replace(options, **overrides)
     sim = Simulator(source, options)
+    options = sim.opt                  # with the twin's own τ and ζ when options.twin_dynamics
     lat = sim.tw.lattice
     lams = options.grid()
     n = len(lams)

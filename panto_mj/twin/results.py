@@ -94,6 +94,11 @@ class SimOptions:
         started from (then one extra forward pass measures it).
     progress : bool
         Print a progress bar on stderr.
+    twin_dynamics : bool
+        Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
+        from its spectrum by ``Dynamics(rule='spectrum')``) instead of
+        ``tau_s`` and ``zeta``: the compiled constants are then current and no
+        ``mj_setConst`` is needed (seconds on large twins).
     """
 
     points: int = 20
@@ -123,6 +128,7 @@ class SimOptions:
     grip_tol_mm: float = 1e-6
     keep_last: bool = False
     progress: bool = False
+    twin_dynamics: bool = False
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):

@@ -2,6 +2,7 @@
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -16,6 +17,7 @@ from .options import FORMAT, TEXT_NAME, Dynamics, VisualOptions, _set_options, c
 from .joint_dynamics import joint_dynamics
 from .plan import _Plan
 from .registry import remember
+from .spectrum import plan_stiffness, scaled_spectrum, spectral_tau_zeta
 
 __all__ = ['model_to_spec', 'generate']
 
@@ -104,6 +106,12 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
     kp = dynamics.grip_kp_N_per_mm
     if kp is None:
         kp = 1e3 * max([float(np.max(f.k)) for f in model.families if isinstance(f, Axial)] + [1.0])
+    dyn_meta = {}
+    if dynamics.rule == "spectrum":               # τ and ζ from the plan's constrained stiffness
+        spectrum = scaled_spectrum(*plan_stiffness(plan, kp))
+        tau, zeta = spectral_tau_zeta(spectrum, dynamics.rho, dynamics.timestep_s)
+        dynamics = dataclasses.replace(dynamics, tau_s=tau, zeta=zeta)
+        dyn_meta = {"rule": "spectrum", "rho": dynamics.rho, "lam_min": spectrum.lam_min}
     jdyn = joint_dynamics(plan, dynamics, kp)     # final armature and damping: no compile needed
     X0 = lat.X0
     jname = {jn: plan.joint_spring[jn][0] if jn in plan.joint_spring else jn
@@ -194,7 +202,7 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
             "bending": model.meta.get("bending"),
             **({} if (tj := test_of(model).to_json()) is None else {"test": tj}),
             "families": plan.families_meta,
-            "dynamics": {"tau_s": dynamics.tau_s, "zeta": dynamics.zeta},
+            "dynamics": {"tau_s": dynamics.tau_s, "zeta": dynamics.zeta, **dyn_meta},
             "visual": {k: getattr(visual, k) for k in VisualOptions.__dataclass_fields__},
             "units": "length mm, force N, time s, mass t, energy N*mm, angle rad"}
     if plan.grip_tie is not None:
