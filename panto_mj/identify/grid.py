@@ -1,7 +1,8 @@
-"""Parameter grids: the reference path at every combination of a, b, s, effect parameters and lattice sizes.
+"""Parameter grids: the reference path at every combination of a, b, s, effect parameters, lattice sizes and tests.
 
 :func:`run_grid` expands a grid (every combination, in a fixed order: sizes
-outermost, then a, b, s, then the effect parameters in the order given),
+outermost, then the tests (:mod:`panto_mj.model.loading`), then a, b, s, then
+the effect parameters in the order given),
 solves each point with :func:`panto_mj.solve.reference.solve_path` through
 an executor of :mod:`panto_mj.parallel` and returns a :class:`GridResult`:
 one row per point (R at λ = 0.5 and 1, the energies of Eqs. 1–3 at λ = 1,
@@ -24,6 +25,7 @@ import numpy as np
 from ..errors import InputError
 from ..model.effects import EFFECTS
 from ..model.lattice import Lattice
+from ..model.loading import BIAS, LoadCase, LoadCaseError
 from ..model.params import ModelSpec
 from ..parallel.executor import LocalExecutor
 from ..solve.reference import solve_path
@@ -45,7 +47,10 @@ class PointStatus(enum.Enum):
 
 @dataclass(frozen=True)
 class GridPoint:
-    """One combination: lattice (nx, ny, pitch mm, subdivisions), parameter values, effect names."""
+    """One combination: lattice (nx, ny, pitch mm, subdivisions), parameter values, effect names, test.
+
+    ``u_max`` is the travel at λ = 1 (mm); a compression test runs it as −|u_max|.
+    """
 
     index: int
     lattice: tuple
@@ -54,6 +59,7 @@ class GridPoint:
     u_max: float = 12.0           # grip travel at λ = 1, mm
     points: int = 10              # increments from λ = 0 to 1
     method: str = "newton"
+    test: LoadCase = BIAS         # the test (boundary conditions) of this point
 
 
 @dataclass
@@ -67,7 +73,7 @@ class GridResult:
 
     @property
     def columns(self) -> list:
-        return ["index", "nx", "ny", *self.names, "status", "loops", "R_half_N", "R_end_N",
+        return ["index", "nx", "ny", "test", *self.names, "status", "loops", "R_half_N", "R_end_N",
                 "Ea_end_Nmm", "Eb_end_Nmm", "Es_end_Nmm", "message"]
 
     def write_csv(self, path) -> None:
@@ -105,13 +111,23 @@ def _cell(v):
 
 
 def expand(sizes, values: dict, effects=(), *, pitch_mm=13.0, subdivisions=4, u_max=12.0, points=10,
-           method="newton") -> list:
-    """Every combination of ``sizes`` [(nx, ny), …] and ``values`` {name: [v, …]} as GridPoints.
+           method="newton", tests=(BIAS,)) -> list:
+    """Every combination of ``sizes`` [(nx, ny), …], ``tests`` and ``values`` {name: [v, …]} as GridPoints.
 
     ``values`` must hold a, b and s (N/mm, N·mm, N·mm) and every parameter of
-    the named ``effects`` (elastic effects of :data:`panto_mj.model.effects.EFFECTS`).
+    the named ``effects`` (elastic effects of :data:`panto_mj.model.effects.EFFECTS`);
+    ``tests``: :class:`~panto_mj.model.loading.LoadCase` objects or test kinds
+    ('bias_extension', 'shear', 'point_load', 'compression').
     """
     effects = tuple(effects)
+    try:
+        tests = tuple(t if isinstance(t, LoadCase) else LoadCase(str(t)) for t in tests)
+    except LoadCaseError as exc:
+        raise GridError(str(exc)) from None
+    if not tests:
+        raise GridError("no test; give e.g. bias_extension,shear")
+    if len({t.label() for t in tests}) < len(tests):
+        raise GridError(f"tests {[t.label() for t in tests]}: each test may appear once")
     for e in effects:
         if e not in EFFECTS:
             raise GridError(f"effect {e!r}: use one of {', '.join(sorted(EFFECTS))}")
@@ -143,10 +159,17 @@ def expand(sizes, values: dict, effects=(), *, pitch_mm=13.0, subdivisions=4, u_
     if not (isinstance(points, int) and points >= 1):
         raise GridError(f"points = {points!r}: need an integer ≥ 1")
     out = []
-    for (nx, ny), combo in itertools.product(sizes, itertools.product(*(list(values[k]) for k in need))):
-        Lattice(int(nx), int(ny), float(pitch_mm), int(subdivisions))      # refuses impossible sizes now
+    for (nx, ny), test, combo in itertools.product(sizes, tests,
+                                                   itertools.product(*(list(values[k]) for k in need))):
+        lat = Lattice(int(nx), int(ny), float(pitch_mm), int(subdivisions))   # refuses impossible sizes now
+        if test.kind == "point_load":
+            try:
+                test.loaded_node(lat)
+            except (LoadCaseError, ValueError) as exc:
+                raise GridError(f"{nx}x{ny}: {exc}") from None
         out.append(GridPoint(len(out), (int(nx), int(ny), float(pitch_mm), int(subdivisions)),
-                             tuple(zip(need, map(float, combo))), effects, float(u_max), int(points), method))
+                             tuple(zip(need, map(float, combo))), effects, float(u_max), int(points), method,
+                             test))
     return out
 
 
@@ -154,9 +177,11 @@ def solve_point(pt: GridPoint) -> dict:
     """Executor task: the reference path at one grid point; plain values out (picklable)."""
     nx, ny, pitch, sub = pt.lattice
     theta = dict(pt.theta)
-    row = {"index": pt.index, "nx": nx, "ny": ny, **theta}
+    row = {"index": pt.index, "nx": nx, "ny": ny, "test": pt.test.label(), **theta}
+    u_max = -abs(pt.u_max) if pt.test.kind == "compression" else pt.u_max
     try:
-        spec = ModelSpec(Lattice(nx, ny, pitch, sub), u_max=pt.u_max, effects=[EFFECTS[e]() for e in pt.effects])
+        spec = ModelSpec(Lattice(nx, ny, pitch, sub), u_max=u_max, effects=[EFFECTS[e]() for e in pt.effects],
+                         test=pt.test)
         res = solve_path(spec.build(theta), pt.points, pt.method)
     except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
         row.update(status=PointStatus.FAILED.value, loops=0, R_half_N=math.nan, R_end_N=math.nan,

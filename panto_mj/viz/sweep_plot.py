@@ -25,7 +25,7 @@ def sweep_figure(result, title=None, max_curves=60):
     ax1.set_ylabel("R (N)")
     ax1.set_title(f"R(λ) of {n} of {len(rows)} points" if n < len(rows) else f"R(λ) of {n} points")
     ax1.grid(alpha=0.3)
-    keys = ["nx", "ny", *result.names]
+    keys = ["nx", "ny", *(["test"] if rows and "test" in rows[0] else []), *result.names]
     varying = [k for k in keys if len({r[k] for r in rows}) > 1]
     x = next((k for k in varying if k in result.names), varying[0] if varying else keys[-1])
     others = [k for k in varying if k != x]
@@ -35,7 +35,8 @@ def sweep_figure(result, title=None, max_curves=60):
     for g, rs in list(groups.items())[:12]:
         rs = sorted(rs, key=lambda r: r[x])
         ax2.plot([r[x] for r in rs], [r["R_end_N"] for r in rs], "o-",
-                 label=", ".join(f"{k}={v:g}" for k, v in zip(others, g)) or None)
+                 label=", ".join(f"{k}={v:g}" if isinstance(v, (int, float)) else f"{v}"
+                                 for k, v in zip(others, g)) or None)
     if x in result.names and len({r[x] for r in rows}) > 1 and min(r[x] for r in rows) > 0:
         ax2.set_xscale("log")
         ax2.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
