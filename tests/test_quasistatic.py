@@ -53,6 +53,32 @@ def test_other_layouts_reach_the_same_path(layout):
     assert res.ok and dR <= 1e-4 and dX <= 0.01
 
 
+def test_quadratic_extrapolation_is_exact_on_a_quadratic_path_and_saves_steps():
+    """Lagrange extrapolation of three states reproduces q(λ) = q0 + λ·q1 + λ²·q2 exactly (secant: not);
+    on 20x3 the quadratic predictor reaches the reference path with fewer steps than the secant."""
+    from panto_mj.twin.quasistatic import Simulator
+    sim = Simulator(mjcf.generate(paper_specimen(), *BEST))
+    rng = np.random.default_rng(3)
+    q0, q1, q2 = (rng.normal(size=sim.m.nq) for _ in range(3))
+    a0, a1, a2 = (rng.normal(size=(len(sim.C), 3)) for _ in range(3))
+    path = lambda lam: (q0 + lam * q1 + lam ** 2 * q2, np.zeros(sim.m.nv), a0 + lam * a1 + lam ** 2 * a2,
+                        1.0 + lam - 2.0 * lam ** 2, 0.0)
+    hist = [(lam, path(lam)) for lam in (0.1, 0.25, 0.3)]
+    R = sim.extrapolate(hist, 0.45, 2)
+    want = path(0.45)
+    np.testing.assert_allclose(sim.d.qpos, want[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(sim.m.eq_data[sim.C, 3:6], want[2], rtol=1e-12, atol=1e-12)
+    assert R == pytest.approx(want[3], rel=1e-12)
+    sim.extrapolate(hist, 0.45, 1)
+    assert np.max(np.abs(sim.d.qpos - want[0])) > 1e-3
+    steps = {}
+    for pred in ("quadratic", "secant"):
+        res, ref, dR, dX = compare(Lattice(20, 3, 13.0, 4), BEST, predictor=pred)
+        assert res.ok and dR <= 1e-4 and dX <= 0.01
+        steps[pred] = res.steps
+    assert steps["quadratic"] < 0.85 * steps["secant"]
+
+
 def test_without_predictor_the_driven_grip_also_settles():
     res, ref, dR, dX = compare(paper_specimen(), BEST, predictor="none")
     assert res.ok and dR <= 1e-4

@@ -29,9 +29,10 @@ def add_arguments(p):
                    help=f"settling tolerance on the static force residual, N (default {TOL_N:g})")
     p.add_argument("--max-steps", type=int, default=MAX_STEPS,
                    help=f"MuJoCo steps allowed per point (default {MAX_STEPS})")
-    p.add_argument("--predictor", choices=["secant", "none"], default="secant",
-                   help="start each point from the secant extrapolation of the last two (default) "
-                        "or just move the grip and let the damped model follow")
+    p.add_argument("--predictor", choices=["quadratic", "secant", "none"], default="quadratic",
+                   help="start each point from the quadratic extrapolation of the last three settled "
+                        "points (default), the secant of the last two, or just move the grip and let the "
+                        "damped model follow")
     p.add_argument("--tau", type=float, default=TAU_S,
                    help=f"per-dof time scale of the damped dynamics, s (default {TAU_S:g})")
     p.add_argument("--twin-dynamics", action="store_true",

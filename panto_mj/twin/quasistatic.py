@@ -42,15 +42,21 @@ How it is made fast and exact (each measured on the shipped models):
   from, so the settled state is that one: it is restored and all of the
   step's kinematics and forces belong to it (no extra forward pass).  Each
   point's residual, steps and gap are logged.
-* Predictor (default): each point starts from the secant extrapolation of
-  the last two settled states (positions, anchors, R) with zero velocity;
-  the first from an affine stretch along x.  ``predictor='none'`` only moves
-  the grip and lets the damped model follow (about twice the steps).
+* Predictor (default ``'quadratic'``): each point starts from the quadratic
+  (Lagrange) extrapolation in λ of the last three settled states (positions,
+  anchors, R) with zero velocity, the second point from the secant of the
+  first two, the first from an affine stretch along x.  Its error is
+  O(Δλ³) against the secant's O(Δλ²): on 60×10 at 10 points the residual
+  at the start of a point drops from ~6e-5 N to ~2e-6 N, so a point takes
+  2 steps instead of 3 (35 → 26 steps).  ``'secant'`` uses the last two
+  states; ``'none'`` only moves the grip and lets the damped model follow
+  (about twice the steps).
 """
 from __future__ import annotations
 
 import copy
 import dataclasses
+import math
 import sys
 import time
 
@@ -242,6 +248,26 @@ class Simulator:
             self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
         return s2[3] + w * (s2[3] - s1[3])
 
+    def extrapolate(self, hist, lam, order: int = 2):
+        """Start from the Lagrange extrapolation to ``lam`` of the last ``order`` + 1 settled states in
+        ``hist`` ((λ, state) pairs; fewer when ``hist`` is shorter): positions, connect anchors and R
+        extrapolated, velocities zeroed.  Order 1 is :meth:`secant`.  Returns the extrapolated R (N),
+        or None when two λ coincide."""
+        p = min(int(order), len(hist) - 1)
+        if p <= 1:
+            return self.secant(hist, lam)
+        pts = hist[-(p + 1):]
+        ls = [float(lk) for lk, _ in pts]
+        self.restore(pts[-1][1])
+        if min(abs(a - b) for i, a in enumerate(ls) for b in ls[i + 1:]) <= 1e-15:
+            return None
+        w = [math.prod((lam - lj) / (li - lj) for j, lj in enumerate(ls) if j != i) for i, li in enumerate(ls)]
+        self.d.qpos[:] = sum(wi * st[0] for wi, (_, st) in zip(w, pts))
+        self.d.qvel[:] = 0.0
+        if len(self.C):
+            self.m.eq_data[self.C, 3:6] = sum(wi * st[2] for wi, (_, st) in zip(w, pts))
+        return float(sum(wi * st[3] for wi, (_, st) in zip(w, pts)))
+
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
         d, m = self.d, self.m
@@ -308,9 +334,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         steps_k, outcome = 0, None
         while True:
             R_guess = None
-            if options.predictor == "secant" and len(hist) >= 2:
-                R_guess = sim.secant(hist, lam)
-            elif options.predictor == "secant" and k == 0 and not np.any(hist[0][1][0]):
+            if options.predictor != "none" and len(hist) >= 2:
+                R_guess = sim.extrapolate(hist, lam, 2 if options.predictor == "quadratic" else 1)
+            elif options.predictor != "none" and k == 0 and not np.any(hist[0][1][0]):
                 # first point from the reference pose: an affine stretch along x as the guess
                 sim.restore(hist[0][1])
                 sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw)))

@@ -63,10 +63,11 @@ class SimOptions:
         error moment the model does not have (1: MuJoCo's own value, 2–5e-4
         of max R on the specimen under a point load along a fiber or at
         α = 60°; 1e-2: ≤ 2e-5).
-    predictor : {'secant', 'none'}
-        Start each point from the secant extrapolation of the last two settled
-        states (positions, anchors, R; velocities zeroed), or from the last
-        settled state with only the grip target moved.
+    predictor : {'quadratic', 'secant', 'none'}
+        Start each point from the quadratic extrapolation in λ of the last
+        three settled states (default) or the secant of the last two
+        (positions, anchors, R; velocities zeroed), or from the last settled
+        state with only the grip target moved.
     constraint_timeconst_s : float
         ``solref`` time constant t_c of the connects, s.
     grip_tol_mm : float
@@ -115,7 +116,7 @@ class SimOptions:
     max_steps: int = 500
     anchor_correction: bool = True
     connect_compliance: float = 1e-2
-    predictor: str = "secant"
+    predictor: str = "quadratic"
     constraint_timeconst_s: float = 1e-6
     solver_tolerance: float = 1e-10
     solver_iterations: int = 200
@@ -134,8 +135,8 @@ class SimOptions:
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
             raise SimError(f"connect_compliance = {self.connect_compliance!r}: expected a factor 0 < f ≤ 1 "
                            f"on MuJoCo's inverse-mass estimate (default 1e-2; 1 keeps MuJoCo's own)")
-        if self.predictor not in ("secant", "none"):
-            raise SimError(f"predictor = {self.predictor!r}: use 'secant' or 'none'")
+        if self.predictor not in ("quadratic", "secant", "none"):
+            raise SimError(f"predictor = {self.predictor!r}: use 'quadratic', 'secant' or 'none'")
         for k in ("timestep_s", "tau_s", "tol_N", "tau_max_s", "grip_tol_mm"):
             v = getattr(self, k)
             if not (np.isfinite(v) and v > 0):
