@@ -1,11 +1,11 @@
 """Hand-set vs spectrum-chosen twin dynamics: steps and accuracy of the quasi-static run, in one run.
 
-    python benchmarks/spectrum.py [--rho 0.3] [--set tuning|heldout|all]
+    python benchmarks/spectrum.py [--rho 0.3] [--set tuning|heldout|all] [--predictor quadratic|secant]
 
 The spectrum rule (``Dynamics(rule='spectrum', rho=ρ)``, :mod:`panto_mj.twin.spectrum`)
 has one free number, ρ, the contraction per step of the slowest linear mode.
 It was chosen (ρ = 0.3) on the *tuning* set — bias extension of the paper
-specimen and 20×3 at 20 points and 60×10 at 10 points, a = 6.5 N/mm,
+specimen and 20×3 at 20 points and 60×10 at 10 points (secant predictor), a = 6.5 N/mm,
 b = 2.0 N·mm, s = 2.2 N·mm — and is checked here on a *held-out* set it was
 not tuned on: shear, point load and misaligned compression, other lattices
 (8×2 with 3 links per segment, 16×1 with 2) and the Eq. 16 stiffnesses at
@@ -57,7 +57,7 @@ HELDOUT = [("specimen shear", paper_specimen(), PAPER, SHEAR, 12.0, 20),
            ("20x3 point load Eq.16", Lattice(20, 3, 13.0, 4), EQ16, POINT, 12.0, 20)]
 
 
-def run(case, rho):
+def run(case, rho, predictor):
     name, lat, abs_, test, umax, pts = case
     model = build_model(lat, abs_, u_max=umax, test=test)
     ref = solve_path(model, pts, "newton")
@@ -65,7 +65,7 @@ def run(case, rho):
     out = {}
     for label, dyn in (("hand", Dynamics()), ("spectrum", Dynamics(rule="spectrum", rho=rho))):
         tw = read_twin(model_to_spec(model, dynamics=dyn))
-        res = simulate(tw, SimOptions(points=pts, twin_dynamics=True))
+        res = simulate(tw, SimOptions(points=pts, twin_dynamics=True, predictor=predictor))
         out[label] = (res.steps, float(np.max(np.abs(res.R - ref.R[1:]))) / scale, res.status.value,
                       tw.meta["dynamics"])
     return out
@@ -75,6 +75,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rho", type=float, default=0.3)
     ap.add_argument("--set", choices=["tuning", "heldout", "all"], default="all")
+    ap.add_argument("--predictor", choices=["quadratic", "secant"], default="quadratic",
+                    help="predictor of both runs (the rule was tuned with 'secant', the old default)")
     args = ap.parse_args()
     sets = {"tuning": TUNING, "heldout": HELDOUT, "all": TUNING + HELDOUT}[args.set]
     head = ["case", "set", "steps hand", "steps spectrum", "R err hand", "R err spectrum", "tau_s", "zeta",
@@ -82,7 +84,7 @@ def main():
     rows, worse = [], {"tuning": [0, 0], "heldout": [0, 0]}
     for case in sets:
         which = "tuning" if case in TUNING else "heldout"
-        r = run(case, args.rho)
+        r = run(case, args.rho, args.predictor)
         (sh, eh, st_h, _), (ss, es, st_s, dyn) = r["hand"], r["spectrum"]
         bad = ss > sh or es > 1e-4 or st_s != "settled"
         worse[which][0] += int(bad)
@@ -91,7 +93,8 @@ def main():
                      f"{dyn['zeta']:.2e}", f"{st_h}/{st_s}"])
         print(" ".join(rows[-1]), file=sys.stderr, flush=True)
     w = [max(len(h), *(len(c[i]) for c in rows)) for i, h in enumerate(head)]
-    print(f"spectrum rule rho = {args.rho}: hand-set tau = 3e-5 s, zeta = 1 vs chosen from lambda_min")
+    print(f"spectrum rule rho = {args.rho}, predictor {args.predictor}: hand-set tau = 3e-5 s, zeta = 1 "
+          f"vs chosen from lambda_min")
     print("  ".join(h.rjust(n) for h, n in zip(head, w)))
     for c in rows:
         print("  ".join(v.rjust(n) for v, n in zip(c, w)))

@@ -121,8 +121,9 @@ def test_generated_spectrum_dynamics_match_the_compiled_twin_and_need_no_setcons
 
 
 def test_spectrum_dynamics_settle_a_case_the_hand_set_ones_do_not():
-    """20x3 point load with the Eq. 16 stiffnesses (a held-out case of benchmarks/spectrum.py): the
-    hand-set tau = 3e-5 s, zeta = 1 stall there; the spectrum rule settles within 1e-4 of the reference."""
+    """20x3 point load with the Eq. 16 stiffnesses (a held-out case of benchmarks/spectrum.py), secant
+    predictor: the hand-set tau = 3e-5 s, zeta = 1 stall there; the spectrum rule settles within 1e-4 of
+    the reference (the quadratic predictor, the default, rescues the hand-set values too)."""
     from panto_mj.model import build_model
     from panto_mj.model.lattice import Lattice
     from panto_mj.model.loading import LoadCase
@@ -135,12 +136,13 @@ def test_spectrum_dynamics_settle_a_case_the_hand_set_ones_do_not():
                         test=LoadCase("point_load"))
     ref = solve_path(model, 20, "newton")
     tw = read_twin(model_to_spec(model, dynamics=Dynamics(rule="spectrum")))
-    res = simulate(tw, SimOptions(points=20, twin_dynamics=True))
+    res = simulate(tw, SimOptions(points=20, twin_dynamics=True, predictor="secant"))
     assert res.ok, res.message
     assert np.max(np.abs(res.R - ref.R[1:])) <= 1e-4 * np.max(np.abs(ref.R))
     assert max(p.steps for p in res.log) <= 30
     # the hand-set dynamics on the same twin: none of the first points settles in twice those steps
-    hand = simulate(tw, SimOptions(points=20, max_steps=60, lams=tuple(np.linspace(0.05, 0.25, 5))))
+    hand = simulate(tw, SimOptions(points=20, max_steps=60, predictor="secant",
+                                   lams=tuple(np.linspace(0.05, 0.25, 5))))
     assert not any(p.settled for p in hand.log)
 
 

@@ -45,7 +45,9 @@ How it is made fast and exact (each measured on the shipped models):
 * Predictor (default ``'quadratic'``): each point starts from the quadratic
   (Lagrange) extrapolation in λ of the last three settled states (positions,
   anchors, R) with zero velocity, the second point from the secant of the
-  first two, the first from an affine stretch along x.  Its error is
+  first two, the first from the linear response of the model the twin
+  describes (one sparse solve; an affine stretch along the travel for
+  ``'secant'`` or when the twin maps to no model).  Its error is
   O(Δλ³) against the secant's O(Δλ²): on 60×10 at 10 points the residual
   at the start of a point drops from ~6e-5 N to ~2e-6 N, so a point takes
   2 steps instead of 3 (35 → 26 steps).  ``'secant'`` uses the last two
@@ -337,9 +339,13 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             if options.predictor != "none" and len(hist) >= 2:
                 R_guess = sim.extrapolate(hist, lam, 2 if options.predictor == "quadratic" else 1)
             elif options.predictor != "none" and k == 0 and not np.any(hist[0][1][0]):
-                # first point from the reference pose: an affine stretch along x as the guess
+                # first point from the reference pose: the linear response of the twin's model
+                # (quadratic predictor) or an affine stretch along the travel as the guess
                 sim.restore(hist[0][1])
-                sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw)))
+                guess = _linear_guess(sim.tw, lam * sim.u_max) if options.predictor == "quadratic" else None
+                if guess is None:
+                    guess = _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw))
+                sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
             else:
                 sim.restore(hist[-1][1])
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
@@ -379,6 +385,29 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
+
+
+def _linear_guess(tw, u_mm):
+    """Points of the linear response to the travel ``u_mm`` (mm) of the model the twin describes, or None.
+
+    One sparse solve with the reference model's tangent at rest (Eq. 6 at q = 0):
+    dq = −K⁻¹·∂s/∂λ·λ.  On 60×10 the first point then takes 3 MuJoCo steps
+    instead of 8 from the affine stretch.  None when the twin maps to no model.
+    """
+    import scipy.sparse.linalg as spla
+
+    from .calibrate import twin_to_model
+    try:
+        model, _ = twin_to_model(tw)
+        lam = float(u_mm) / float(model.u_max)
+        ev = model.evaluate(np.zeros(model.n), 0.0)
+        dq = -spla.spsolve(ev.K.tocsc(), ev.dsdl) * lam
+    except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError):
+        return None                     # e.g. a twin with grip compliance: calibrate maps no model yet
+    X = model.positions(dq, lam).reshape(-1, 2)
+    if not np.all(np.isfinite(X)) or X.shape != tw.lattice.X0.shape:
+        return None
+    return X
 
 
 def _affine_guess(lat, u_mm, test=None):
