@@ -175,17 +175,26 @@ def main():
     print(f"\nTwin generation, loading and {pts}-point quasi-static paths (wall s, [CPU s]); "
           f"a = 6.5 N/mm, b = 2 N·mm, s = 2.2 N·mm")
     fmt = lambda r, k: f"{r[k]:.2f} [{r[k + '_cpu']:.2f}]"
-    table(["lattice", "nv", "bodies", "build", "compile", "write", "load", "ref/pt", "mujoco/pt", "setup",
-           "ratio", "steps", "R err", "peak MiB"],
+    for r in rows:   # generate + load: what `panto-mj generate` and a first read_twin of its file cost
+        r["genload_s"] = r["build_s"] + r["write_s"] + r["load_s"]
+        r["genload_s_cpu"] = r["build_s_cpu"] + r["write_s_cpu"] + r["load_s_cpu"]
+    table(["lattice", "nv", "bodies", "build", "compile", "write", "load", "gen+load", "ref/pt", "mujoco/pt",
+           "setup", "ratio", "ratio CPU", "steps", "R err", "peak MiB"],
           [[r["lattice"], str(r["nv"]), str(r["nbody"]), fmt(r, "build_s"), fmt(r, "compile_s"), fmt(r, "write_s"),
-            fmt(r, "load_s"), f"{r['ref_s'] / pts:.3f}", f"{r['sim_s'] / pts:.3f}", f"{r['sim_setup_s']:.2f}",
-            f"{r['sim_s'] / r['ref_s']:.2f}", str(r["steps"]), f"{r['R_err']:.1e}", f"{r['peak_MiB']:.0f}"]
+            fmt(r, "load_s"), fmt(r, "genload_s"), f"{r['ref_s'] / pts:.3f}", f"{r['sim_s'] / pts:.3f}",
+            f"{r['sim_setup_s']:.2f}", f"{r['sim_s'] / r['ref_s']:.2f}",
+            f"{r['sim_total_s_cpu'] / r['ref_s_cpu']:.2f}", str(r["steps"]), f"{r['R_err']:.1e}",
+            f"{r['peak_MiB']:.0f}"]
            for r in rows])
+    print("write = compile + MjSpec.to_file + full-precision rewrite (one compile); load = read_twin of the "
+          "file (from the .mjb cache write seeds); ratio = MuJoCo stepping / reference Newton (wall; CPU with "
+          "the Simulator set-up)")
     if len(rows) >= 2:
         nv = [r["nv"] for r in rows]
         print("\nfitted exponents k of CPU time ∝ nv^k over these lattices:")
         table(["quantity", "k"], [[q, f"{slope(nv, [max(r[q + '_cpu'], 1e-4) for r in rows]):.2f}"]
-                                  for q in ("build_s", "compile_s", "write_s", "load_s", "ref_s", "sim_total_s")]
+                                  for q in ("build_s", "compile_s", "write_s", "load_s", "genload_s", "ref_s",
+                                            "sim_total_s")]
               + [["mujoco stepping (wall)", f"{slope(nv, [r['sim_s'] for r in rows]):.2f}"],
                  ["peak memory", f"{slope(nv, [r['peak_MiB'] for r in rows]):.2f}"]])
     if args.json:

@@ -87,8 +87,9 @@ def test_without_predictor_the_driven_grip_also_settles():
 def test_per_point_log_and_status():
     res = simulate(mjcf.generate(paper_specimen(), *BEST), SimOptions(points=5))
     assert len(res.log) == 5 and res.ok
-    for p in res.log:
-        assert p.settled and p.steps >= 1 and p.residual_N <= res.options.tol_N and p.gap_mm < 1e-6
+    o = res.options
+    for p, R in zip(res.log, res.R):      # the criterion: tol_N + tol_rel·|R|
+        assert p.settled and p.steps >= 1 and p.residual_N <= o.tol_N + o.tol_rel * abs(R) and p.gap_mm < 1e-6
     assert res.steps == sum(p.steps for p in res.log)
     np.testing.assert_allclose(res.u_mm, res.lam * 12.0, atol=1e-8)    # the grip sits at its target
     # a hopeless budget is reported, not hidden
@@ -135,3 +136,15 @@ def test_a_tall_tension_dominated_lattice_settles_with_heavier_damping():
     assert res.ok, res.message
     assert np.max(np.abs(res.R - ref.R[1:])) / ref.R[-1] < 1e-4
     assert max(p.tau_s for p in res.log) > SimOptions.tau_s        # the fallback was used
+
+
+@pytest.mark.slow
+def test_60x10_points_cost_the_one_step_that_checks_them():
+    """Quadratic predictor from the post-confirmation states: from the third point on, the predicted state is
+    already settled (one step per point), and the path stays within 1e-4 of the reference."""
+    model = build_model(Lattice(60, 10, 13.0, 4), BEST)
+    ref = solve_path(model, points=10, method="newton")
+    res = simulate(mjcf.model_to_spec(model), SimOptions(points=10))
+    assert res.ok
+    assert all(p.steps == 1 for p in res.log[2:])
+    assert np.max(np.abs(res.R - ref.R[1:])) <= 1e-4 * ref.R[-1]

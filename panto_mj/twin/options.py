@@ -104,9 +104,13 @@ class Dynamics:
         Contraction per step of the slowest linear mode with rule 'spectrum' (0 < ρ < 1).
         0.3 was chosen on bias extension of the specimen, 20×3 and 60×10 and
         checked on eight held-out cases (other tests, lattices, stiffnesses:
-        ``benchmarks/spectrum.py``): as many or fewer steps in 6 of 8, 2–3 %
-        more in 2, every error ≤ 1.4e-5 of max R, and one case (20×3 point
-        load, Eq. 16 stiffnesses) that the hand-set τ = 3e-5 s, ζ = 1 does not settle.
+        ``benchmarks/spectrum.py``).  With the secant predictor: as many or
+        fewer steps than the hand-set τ = 3e-5 s, ζ = 1 in 6 of 8, 2–3 % more
+        in 2, and one case (20×3 point load, Eq. 16 stiffnesses) the hand-set
+        values do not settle.  With the quadratic predictor (the default):
+        2–15 % more steps in 4 of 8, the same in 3, and in that hard case 57
+        steps against 154 and an error of 1.7e-5 of max R against 1.3e-4 (over
+        the 1e-4 target).  Every spectrum-rule error is ≤ 1.7e-5 of max R.
     """
 
     timestep_s: float = 1.0

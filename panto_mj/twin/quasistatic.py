@@ -50,7 +50,12 @@ How it is made fast and exact (each measured on the shipped models):
   ``'secant'`` or when the twin maps to no model).  Its error is
   O(Δλ³) against the secant's O(Δλ²): on 60×10 at 10 points the residual
   at the start of a point drops from ~6e-5 N to ~2e-6 N, so a point takes
-  2 steps instead of 3 (35 → 26 steps).  ``'secant'`` uses the last two
+  2 steps instead of 3 (35 → 26 steps).  The states extrapolated from are
+  not the recorded ones but those the confirming step reached (one more
+  step towards equilibrium, kept in ``Simulator.post``): their smaller
+  error is less amplified by the extrapolation weights, and on 60×10 the
+  predicted state is itself settled from the third point on, so a point
+  costs the one step that checks it (21 → 14 steps).  ``'secant'`` uses the last two
   states; ``'none'`` only moves the grip and lets the damped model follow
   (about twice the steps).
 """
@@ -130,6 +135,7 @@ class Simulator:
         self.rscale[hinge] = 1.0 / lat.link_length_mm
         self.grip_q = int(m.jnt_qposadr[m.dof_jntid[tw.grip_dof]])
         self.R = 0.0
+        self.post = None               # state reached by the step that confirmed the last settled point
 
     # ------------------------------------------------------------------ pieces
     def gaps(self) -> np.ndarray:
@@ -220,7 +226,12 @@ class Simulator:
             if n >= o.min_steps and ok_run >= o.settle_steps and not o.keep_last:
                 # the state the step started from is settled, and everything MuJoCo
                 # computed in the step (positions, forces, tendon lengths) belongs to
-                # it: go back to it, no extra forward pass needed
+                # it: go back to it, no extra forward pass needed.  The state the step
+                # reached (one more step closer to equilibrium) is kept in self.post as
+                # a better base for extrapolating to the next points
+                if o.anchor_correction:
+                    self._correct_anchors()
+                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), self.R, d.time)
                 d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
                 if len(self.C):
                     m.eq_data[self.C, 3:6] = pre[2]
@@ -377,7 +388,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             status = SimStatus.NOT_SETTLED
             message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
                        f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
-        hist.append((float(lam), sim.save()))
+        post = getattr(sim, "post", None) if settled and options.predictor == "quadratic" else None
+        hist.append((float(lam), post if post is not None else sim.save()))
+        sim.post = None
         if bar:
             bar.update(k + 1, f"lambda={lam:.3f} R={Rk:.5g} N steps={steps_k}")
     wall = time.perf_counter() - t0
