@@ -401,22 +401,27 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
 
 
 def _linear_guess(tw, u_mm):
-    """Points of the linear response to the travel ``u_mm`` (mm) of the model the twin describes, or None.
+    """Points of the linear response to the travel ``u_mm`` (mm) of the paper's model of the twin, or None.
 
-    One sparse solve with the reference model's tangent at rest (Eq. 6 at q = 0):
+    The model of the lattice, stiffnesses a, b, s, bending law and test in the
+    twin's metadata (per-element edits of the file are ignored: this is only
+    a predictor); one sparse solve with its tangent at rest (Eq. 6 at q = 0):
     dq = −K⁻¹·∂s/∂λ·λ.  On 60×10 the first point then takes 3 MuJoCo steps
-    instead of 8 from the affine stretch.  None when the twin maps to no model.
+    instead of 8 from the affine stretch.  None when the metadata lacks them.
     """
-    import scipy.sparse.linalg as spla
-
-    from .calibrate import twin_to_model
+    from ..model.assembly import Stiffness, build_model
+    from ..solve.solvers import factorize
+    meta = tw.meta
+    st = meta.get("stiffness") or {}
     try:
-        model, _ = twin_to_model(tw)
+        model = build_model(tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
+                            u_max=float(meta["u_max_mm"]), bending=meta.get("bending") or "cosine",
+                            test=twin_test(tw))
         lam = float(u_mm) / float(model.u_max)
         ev = model.evaluate(np.zeros(model.n), 0.0)
-        dq = -spla.spsolve(ev.K.tocsc(), ev.dsdl) * lam
-    except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError):
-        return None                     # e.g. a twin with grip compliance: calibrate maps no model yet
+        dq = -factorize(ev.K)(ev.dsdl) * lam           # the reference solver's symmetric-mode SuperLU
+    except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError, np.linalg.LinAlgError):
+        return None
     X = model.positions(dq, lam).reshape(-1, 2)
     if not np.all(np.isfinite(X)) or X.shape != tw.lattice.X0.shape:
         return None

@@ -215,6 +215,8 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
     Hinges get the link turning angles, slides the link stretches, free roots
     their link's position and direction, the grip its x-displacement; all
     connects are then satisfied exactly (the inverse of :meth:`Twin.positions`).
+    Vectorised over the bodies of each kind (links, free roots, their
+    slide-only children, pinned roots); the grips in a loop.
     """
     m, lat = tw.m, tw.lattice
     X = np.asarray(X, float)
@@ -223,62 +225,84 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)  # reference pose: qpos0 = 0
     ang0 = 2 * np.arctan2(d.xquat[:, 3], d.xquat[:, 0])
-    bp = _body_points(tw)
-    at = {(round(float(x), 6), round(float(y), 6)): p for p, (x, y) in enumerate(X0)}
-    stretch_child = {}
-    for b in range(1, m.nbody):
-        if m.body_jntnum[b] == 1 and m.jnt_type[m.body_jntadr[b]] == _SLIDE and b in bp:
-            stretch_child[int(m.body_parentid[b])] = b
-    ang = np.zeros(m.nbody)
+    nb = m.nbody
+    bp = -np.ones(nb, int)
+    pb = np.asarray(tw.point_body, int)
+    bp[pb[pb >= 0]] = np.flatnonzero(pb >= 0)
+    if tw.copies:
+        cp = np.array(tw.copies, int)
+        bp[cp[:, 1]] = cp[:, 0]
+    nj, ja = m.body_jntnum, m.body_jntadr
+    jt = lambda k: np.where(nj > k, m.jnt_type[np.minimum(ja + k, m.njnt - 1)], -1)
+    t0, t1, t2 = jt(0), jt(1), jt(2)
+    qa = lambda k: m.jnt_qposadr[np.minimum(ja + k, m.njnt - 1)]
+    par = m.body_parentid
+    idx = np.arange(nb)
+    has = bp >= 0
+    is_root = has & (nj == 3) & (t0 == _SLIDE) & (t1 == _SLIDE) & (t2 == _HINGE)
+    is_pin = has & (nj == 1) & (t0 == _HINGE)
+    is_sl = has & (nj == 1) & (t0 == _SLIDE)
+    is_link = has & (nj == 2) & (t0 == _HINGE) & (t1 == _SLIDE)
+    is_grip = ~has & (idx > 0)
+    bad = idx[(idx > 0) & ~(is_root | is_pin | is_sl | is_link | is_grip)]
+    if len(bad):
+        b = int(bad[0])
+        types = [int(m.jnt_type[j]) for j in range(ja[b], ja[b] + nj[b])]
+        raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)!r}: joints of types {types} "
+                        f"are not of a panto_mj twin")
+    stretch_child = -np.ones(nb, int)
+    stretch_child[par[is_sl]] = idx[is_sl]
+    ang = np.zeros(nb)
+    wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi
+    atan = lambda v: np.arctan2(v[:, 1], v[:, 0])
     test = twin_test(tw)
     ref = lat.right_grip[0] if len(lat.right_grip) else test.loaded_node(lat)
     gx = float((X[ref] - X0[ref]) @ test.direction)          # the machine's travel along its direction
-    for b in range(1, m.nbody):
-        par = int(m.body_parentid[b])
-        jn = list(range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b]))
-        types = [int(m.jnt_type[j]) for j in jn]
-        adr = [int(m.jnt_qposadr[j]) for j in jn]
-        p = bp.get(b)
-        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
-        if p is None:  # a grip body
-            if types == [_SLIDE]:
-                tie = tw.meta.get("grip_tie")
-                if tie and name == "grip_machine":     # the machine's point (grip compliance)
-                    mp = tie["machine_point"]
-                    q[adr[0]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
-                elif tie and name == "grip_right":     # the grip on its tie slide, relative to the machine
-                    pj = m.body_jntadr[par]
-                    q[adr[0]] = gx - q[m.jnt_qposadr[pj]]
-                else:
-                    q[adr[0]] = gx
-            ang[b] = ang0[b]
-        elif types == [_SLIDE, _SLIDE, _HINGE]:  # free root, oriented along its slide-only child's link
-            o = bp[stretch_child[b]]
-            sgn = 1.0 if abs(_wrap(_ang(X0[p] - X0[o]) - ang0[b])) < 1e-6 else -1.0
+    for b in idx[is_grip]:                                   # grip bodies, in tree order
+        ang[b] = ang0[b]
+        if nj[b] == 1 and t0[b] == _SLIDE:
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(b))
+            tie = tw.meta.get("grip_tie")
+            if tie and name == "grip_machine":     # the machine's point (grip compliance)
+                mp = tie["machine_point"]
+                q[qa(0)[b]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
+            elif tie and name == "grip_right":     # the grip on its tie slide, relative to the machine
+                q[qa(0)[b]] = gx - q[m.jnt_qposadr[ja[par[b]]]]
+            else:
+                q[qa(0)[b]] = gx
+    for sel, free in ((is_root, True), (is_pin, False)):   # free roots / pinned roots, along their slide child
+        b = idx[sel]
+        if not len(b):
+            continue
+        p, o = bp[b], bp[stretch_child[b]]
+        sgn = np.where(np.abs(wrap(atan(X0[p] - X0[o]) - ang0[b])) < 1e-6, 1.0, -1.0)
+        ang[b] = atan(sgn[:, None] * (X[p] - X[o]))
+        if free:
             dp = X[p] - X0[p]
-            c, s = math.cos(ang0[b]), math.sin(ang0[b])
-            q[adr[0]], q[adr[1]] = c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1]
-            ang[b] = _ang(sgn * (X[p] - X[o]))
-            q[adr[2]] = _wrap(ang[b] - ang0[b])
-        elif types == [_HINGE] and p is not None:  # a pinned root on the machine's slide (point load)
-            o = bp[stretch_child[b]]
-            sgn = 1.0 if abs(_wrap(_ang(X0[p] - X0[o]) - ang0[b])) < 1e-6 else -1.0
-            ang[b] = _ang(sgn * (X[p] - X[o]))
-            q[adr[0]] = _wrap(ang[b] - ang0[b])
-        elif types == [_SLIDE]:  # near end of a free root link: slides back along it
-            pp = bp[par]
-            q[adr[0]] = np.hypot(*(X[pp] - X[p])) - np.hypot(*(X0[pp] - X0[p]))
-            ang[b] = ang[par]
-        elif types == [_HINGE, _SLIDE]:  # link body: hinge at the near end, then stretch
-            xa = d.xanchor[jn[0], :2]
-            near = at.get((round(float(xa[0]), 6), round(float(xa[1]), 6)))
-            if near is None:
-                raise MjcfError(f"body {name!r}: its hinge is not at a model point")
-            ang[b] = _ang(X[p] - X[near])
-            q[adr[0]] = _wrap(ang[b] - ang[par] - (ang0[b] - ang0[par]))
-            q[adr[1]] = np.hypot(*(X[p] - X[near])) - np.hypot(*(X0[p] - X0[near]))
+            c, s_ = np.cos(ang0[b]), np.sin(ang0[b])
+            q[qa(0)[b]], q[qa(1)[b]] = c * dp[:, 0] + s_ * dp[:, 1], -s_ * dp[:, 0] + c * dp[:, 1]
+            q[qa(2)[b]] = wrap(ang[b] - ang0[b])
         else:
-            raise MjcfError(f"body {name!r}: joints of types {types} are not of a panto_mj twin")
+            q[qa(0)[b]] = wrap(ang[b] - ang0[b])
+    b = idx[is_link]                                         # link bodies: hinge at the near end, then stretch
+    if len(b):
+        at = {(round(float(x), 6), round(float(y), 6)): k for k, (x, y) in enumerate(X0)}
+        xa = d.xanchor[ja[b], :2]
+        near = np.array([at.get((round(float(u), 6), round(float(v), 6)), -1) for u, v in xa], int)
+        if np.any(near < 0):
+            k = int(b[np.flatnonzero(near < 0)[0]])
+            raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k)!r}: its hinge is not "
+                            f"at a model point")
+        p = bp[b]
+        ang[b] = atan(X[p] - X[near])
+        q[qa(1)[b]] = np.hypot(*(X[p] - X[near]).T) - np.hypot(*(X0[p] - X0[near]).T)
+    sl = idx[is_sl]                                          # near end of a free root link: slides back along it
+    pp, p = bp[par[sl]], bp[sl]
+    q[qa(0)[sl]] = np.hypot(*(X[pp] - X[p]).T) - np.hypot(*(X0[pp] - X0[p]).T)
+    ang[sl] = ang[par[sl]]
+    if len(b):
+        # a link's parent is a grip, a root, a slide-only body or a link: all angles are known now
+        q[qa(0)[b]] = wrap(ang[b] - ang[par[b]] - (ang0[b] - ang0[par[b]]))
     return q
 
 
