@@ -204,3 +204,15 @@ def test_generate_command_writes_model_and_scene(tmp_path, capsys):
     assert read_stiffness(out).as_tuple() == (6.5, 2.0, 2.2)
     assert main(["generate", "--a", "6.5", "--b", "2", "--s", "-1", "-o", str(out)]) == 2
     assert "stiffness must be > 0" in capsys.readouterr().err
+
+
+def test_mujocos_body_limit_is_named_before_building():
+    """MuJoCo compiles fewer than 65534 bodies: 240x40 (86,482) is refused by check_size with the count; the
+    body estimate is exact for the star layout."""
+    from panto_mj.twin.options import MAX_BODIES, estimate_size
+    with pytest.raises(mjcf.MjcfError, match=r"86482 MuJoCo bodies.*65534"):
+        mjcf.check_size(240, 40, 4, limit_bytes=1 << 40)
+    assert estimate_size(120, 20, 4)["bodies"] < MAX_BODIES
+    for lat in (paper_specimen(), Lattice(20, 3, 13.0, 4), Lattice(8, 2, 10.0, 3)):
+        m = mjcf.generate(lat, 6.5, 2.0, 2.2).compile()
+        assert estimate_size(lat.nx, lat.ny, lat.subdivisions)["bodies"] == m.nbody

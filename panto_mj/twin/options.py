@@ -190,11 +190,16 @@ def estimate_size(nx: int, ny: int, subdivisions: int) -> dict:
     n_seg = 2 * n_main
     n_links = n_seg * subdivisions
     nv = 2 * n_links + 3 * n_main
-    return {"n_main": n_main, "n_links": n_links, "nv": nv, "bytes": 32 * 2**20 + 24_000 * nv}
+    # bodies of the star layout (exact): world, two grips, one per link, one root per main node off the grips
+    bodies = 3 + 2 * nx * ny * subdivisions + n_main - 2 * (ny + 1)
+    return {"n_main": n_main, "n_links": n_links, "nv": nv, "bodies": bodies, "bytes": 32 * 2**20 + 24_000 * nv}
+
+
+MAX_BODIES = 65534      # MuJoCo's compiler: "number of bodies plus flexes must be less than 65534"
 
 
 def check_size(nx: int, ny: int, subdivisions: int, limit_bytes: int | None = None) -> dict:
-    """Raise :class:`MjcfError` if a twin of this lattice would not fit in memory."""
+    """Raise :class:`MjcfError` if a twin of this lattice would not fit in memory or exceeds MuJoCo's body limit."""
     est = estimate_size(nx, ny, subdivisions)
     if limit_bytes is None:
         try:
@@ -206,6 +211,11 @@ def check_size(nx: int, ny: int, subdivisions: int, limit_bytes: int | None = No
             f"a {nx}x{ny} lattice with {subdivisions} links per segment needs about "
             f"{est['bytes'] / 2**30:.1f} GiB ({est['n_links']} links, {est['nv']} MuJoCo dofs); "
             f"only {limit_bytes / 2**30:.1f} GiB is available: use a smaller --nx/--ny or fewer --subdivisions")
+    if est["bodies"] >= MAX_BODIES:
+        raise MjcfError(
+            f"a {nx}x{ny} lattice with {subdivisions} links per segment needs {est['bodies']} MuJoCo bodies; "
+            f"MuJoCo compiles fewer than {MAX_BODIES} (bodies plus flexes): use a smaller --nx/--ny or fewer "
+            f"--subdivisions (with 4 links per segment and ny = nx/6 the largest is about 204x34)")
     return est
 
 
