@@ -71,6 +71,12 @@ def test_quadratic_extrapolation_is_exact_on_a_quadratic_path_and_saves_steps():
     assert R == pytest.approx(want[3], rel=1e-12)
     sim.extrapolate(hist, 0.45, 1)
     assert np.max(np.abs(sim.d.qpos - want[0])) > 1e-3
+    # from rest (q = 0) with the tangent dq/dλ at rest, one state suffices for the same quadratic
+    rest = (np.zeros(sim.m.nq), np.zeros(sim.m.nv), a0, 1.0, 0.0)
+    path0 = lambda lam: (lam * q1 + lam ** 2 * q2, np.zeros(sim.m.nv), a0 + lam * a1, 1.0 + lam, 0.0)
+    sim.extrapolate([(0.0, rest), (0.2, path0(0.2))], 0.5, 2, tangent=q1)
+    np.testing.assert_allclose(sim.d.qpos, path0(0.5)[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(sim.m.eq_data[sim.C, 3:6], path0(0.5)[2], rtol=1e-12, atol=1e-12)
     steps = {}
     for pred in ("quadratic", "secant"):
         res, ref, dR, dX = compare(Lattice(20, 3, 13.0, 4), BEST, predictor=pred)

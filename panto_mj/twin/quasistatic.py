@@ -44,10 +44,11 @@ How it is made fast and exact (each measured on the shipped models):
   point's residual, steps and gap are logged.
 * Predictor (default ``'quadratic'``): each point starts from the quadratic
   (Lagrange) extrapolation in λ of the last three settled states (positions,
-  anchors, R) with zero velocity, the second point from the secant of the
-  first two, the first from the linear response of the model the twin
-  describes (one sparse solve; an affine stretch along the travel for
-  ``'secant'`` or when the twin maps to no model).  Its error is
+  anchors, R) with zero velocity; the first point from the linear response
+  of the paper's model of the twin (one sparse solve; an affine stretch
+  along the travel for ``'secant'`` or when the metadata lacks it), the
+  second from the quadratic through rest, that linear response (the
+  tangent at rest) and the first point.  Its error is
   O(Δλ³) against the secant's O(Δλ²): on 60×10 at 10 points the residual
   at the start of a point drops from ~6e-5 N to ~2e-6 N, so a point takes
   2 steps instead of 3 (35 → 26 steps).  The states extrapolated from are
@@ -55,7 +56,7 @@ How it is made fast and exact (each measured on the shipped models):
   step towards equilibrium, kept in ``Simulator.post``): their smaller
   error is less amplified by the extrapolation weights, and on 60×10 the
   predicted state is itself settled from the third point on, so a point
-  costs the one step that checks it (21 → 14 steps).  ``'secant'`` uses the last two
+  costs the one step that checks it (21 → 13 steps).  ``'secant'`` uses the last two
   states; ``'none'`` only moves the grip and lets the damped model follow
   (about twice the steps).
 """
@@ -261,12 +262,20 @@ class Simulator:
             self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
         return s2[3] + w * (s2[3] - s1[3])
 
-    def extrapolate(self, hist, lam, order: int = 2):
+    def extrapolate(self, hist, lam, order: int = 2, tangent=None):
         """Start from the Lagrange extrapolation to ``lam`` of the last ``order`` + 1 settled states in
         ``hist`` ((λ, state) pairs; fewer when ``hist`` is shorter): positions, connect anchors and R
-        extrapolated, velocities zeroed.  Order 1 is :meth:`secant`.  Returns the extrapolated R (N),
-        or None when two λ coincide."""
+        extrapolated, velocities zeroed.  Order 1 is :meth:`secant`, or, from the rest state with
+        ``tangent`` (dq/dλ at rest), the quadratic through rest, that tangent and the last state.
+        Returns the extrapolated R (N), or None when two λ coincide."""
         p = min(int(order), len(hist) - 1)
+        if p == 1 and tangent is not None and hist[0][0] == 0.0 and not np.any(hist[0][1][0]):
+            # from rest with a known tangent t (qpos per unit λ): q = λ·t + (q₁ − λ₁·t)·(λ/λ₁)²
+            R = self.secant(hist, lam)
+            (l1, s1) = hist[-1]
+            if R is not None and l1 > 0:
+                self.d.qpos[:] = lam * tangent + (s1[0] - l1 * tangent) * (lam / l1) ** 2
+            return R
         if p <= 1:
             return self.secant(hist, lam)
         pts = hist[-(p + 1):]
@@ -340,6 +349,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     G = np.full(n, np.nan)
     log, status, message = [], SimStatus.SETTLED, f"all {n} points settled"
     hist = [(0.0, sim.save())]      # settled states: (λ, state)
+    tangent = None                  # dq/dλ at rest, from the first point's linear guess
     bar = _Progress(n) if options.progress else None
     total = 0
     t0 = time.perf_counter()
@@ -348,15 +358,18 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         while True:
             R_guess = None
             if options.predictor != "none" and len(hist) >= 2:
-                R_guess = sim.extrapolate(hist, lam, 2 if options.predictor == "quadratic" else 1)
+                R_guess = sim.extrapolate(hist, lam, 2 if options.predictor == "quadratic" else 1,
+                                          tangent if options.predictor == "quadratic" else None)
             elif options.predictor != "none" and k == 0 and not np.any(hist[0][1][0]):
                 # first point from the reference pose: the linear response of the twin's model
                 # (quadratic predictor) or an affine stretch along the travel as the guess
                 sim.restore(hist[0][1])
                 guess = _linear_guess(sim.tw, lam * sim.u_max) if options.predictor == "quadratic" else None
-                if guess is None:
+                linear = guess is not None
+                if not linear:
                     guess = _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw))
                 sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
+                tangent = sim.d.qpos / lam if linear and lam != 0 else None
             else:
                 sim.restore(hist[-1][1])
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
