@@ -1,9 +1,9 @@
 """Loading large MJCF twins through a cache of compiled binary models (``.mjb``).
 
-MuJoCo 4.0.1 parses and compiles a twin in time that grows about as the
-square of its size (every element added to a spec re-hashes the whole model,
-and ``mj_setConst`` solves with the mass matrix once per body): 8 s for the
-60×10 twin.  A compiled model saved with ``mj_saveModel`` loads in a fraction
+MuJoCo parses and compiles a twin in time that grows about as the square of
+its size (``mj_setConst`` solves with the mass matrix over all dofs six times
+per body; MuJoCo 4.0.1 also re-hashed the whole spec for every element
+added): 2.5 s of CPU for the 60×10 twin with MuJoCo 4.1, 8 s with 4.0.1.  A compiled model saved with ``mj_saveModel`` loads in a fraction
 of a second, so :func:`load_model` keeps one per file content: the key is the
 SHA-256 of the file's bytes and of the MuJoCo version, so an edited file or a
 new MuJoCo is compiled afresh, and the cached model is the very model the XML
