@@ -53,6 +53,38 @@ def test_other_layouts_reach_the_same_path(layout):
     assert res.ok and dR <= 1e-4 and dX <= 0.01
 
 
+def test_quadratic_extrapolation_is_exact_on_a_quadratic_path_and_saves_steps():
+    """Lagrange extrapolation of three states reproduces q(λ) = q0 + λ·q1 + λ²·q2 exactly (secant: not);
+    on 20x3 the quadratic predictor reaches the reference path with fewer steps than the secant."""
+    from panto_mj.twin.quasistatic import Simulator
+    sim = Simulator(mjcf.generate(paper_specimen(), *BEST))
+    rng = np.random.default_rng(3)
+    q0, q1, q2 = (rng.normal(size=sim.m.nq) for _ in range(3))
+    a0, a1, a2 = (rng.normal(size=(len(sim.C), 3)) for _ in range(3))
+    path = lambda lam: (q0 + lam * q1 + lam ** 2 * q2, np.zeros(sim.m.nv), a0 + lam * a1 + lam ** 2 * a2,
+                        1.0 + lam - 2.0 * lam ** 2, 0.0)
+    hist = [(lam, path(lam)) for lam in (0.1, 0.25, 0.3)]
+    R = sim.extrapolate(hist, 0.45, 2)
+    want = path(0.45)
+    np.testing.assert_allclose(sim.d.qpos, want[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(sim.m.eq_data[sim.C, 3:6], want[2], rtol=1e-12, atol=1e-12)
+    assert R == pytest.approx(want[3], rel=1e-12)
+    sim.extrapolate(hist, 0.45, 1)
+    assert np.max(np.abs(sim.d.qpos - want[0])) > 1e-3
+    # from rest (q = 0) with the tangent dq/dλ at rest, one state suffices for the same quadratic
+    rest = (np.zeros(sim.m.nq), np.zeros(sim.m.nv), a0, 1.0, 0.0)
+    path0 = lambda lam: (lam * q1 + lam ** 2 * q2, np.zeros(sim.m.nv), a0 + lam * a1, 1.0 + lam, 0.0)
+    sim.extrapolate([(0.0, rest), (0.2, path0(0.2))], 0.5, 2, tangent=q1)
+    np.testing.assert_allclose(sim.d.qpos, path0(0.5)[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(sim.m.eq_data[sim.C, 3:6], path0(0.5)[2], rtol=1e-12, atol=1e-12)
+    steps = {}
+    for pred in ("quadratic", "secant"):
+        res, ref, dR, dX = compare(Lattice(20, 3, 13.0, 4), BEST, predictor=pred)
+        assert res.ok and dR <= 1e-4 and dX <= 0.01
+        steps[pred] = res.steps
+    assert steps["quadratic"] < 0.85 * steps["secant"]
+
+
 def test_without_predictor_the_driven_grip_also_settles():
     res, ref, dR, dX = compare(paper_specimen(), BEST, predictor="none")
     assert res.ok and dR <= 1e-4
@@ -61,8 +93,9 @@ def test_without_predictor_the_driven_grip_also_settles():
 def test_per_point_log_and_status():
     res = simulate(mjcf.generate(paper_specimen(), *BEST), SimOptions(points=5))
     assert len(res.log) == 5 and res.ok
-    for p in res.log:
-        assert p.settled and p.steps >= 1 and p.residual_N <= res.options.tol_N and p.gap_mm < 1e-6
+    o = res.options
+    for p, R in zip(res.log, res.R):      # the criterion: tol_N + tol_rel·|R|
+        assert p.settled and p.steps >= 1 and p.residual_N <= o.tol_N + o.tol_rel * abs(R) and p.gap_mm < 1e-6
     assert res.steps == sum(p.steps for p in res.log)
     np.testing.assert_allclose(res.u_mm, res.lam * 12.0, atol=1e-8)    # the grip sits at its target
     # a hopeless budget is reported, not hidden
@@ -109,3 +142,15 @@ def test_a_tall_tension_dominated_lattice_settles_with_heavier_damping():
     assert res.ok, res.message
     assert np.max(np.abs(res.R - ref.R[1:])) / ref.R[-1] < 1e-4
     assert max(p.tau_s for p in res.log) > SimOptions.tau_s        # the fallback was used
+
+
+@pytest.mark.slow
+def test_60x10_points_cost_the_one_step_that_checks_them():
+    """Quadratic predictor from the post-confirmation states: from the third point on, the predicted state is
+    already settled (one step per point), and the path stays within 1e-4 of the reference."""
+    model = build_model(Lattice(60, 10, 13.0, 4), BEST)
+    ref = solve_path(model, points=10, method="newton")
+    res = simulate(mjcf.model_to_spec(model), SimOptions(points=10))
+    assert res.ok
+    assert all(p.steps == 1 for p in res.log[2:])
+    assert np.max(np.abs(res.R - ref.R[1:])) <= 1e-4 * ref.R[-1]

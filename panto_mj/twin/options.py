@@ -95,6 +95,22 @@ class Dynamics:
         ``opt.tolerance``.
     grip_kp_N_per_mm : float or None
         Position gain of the grip actuator, N/mm (None: 1000 × the largest axial stiffness).
+    rule : {'fixed', 'spectrum'}
+        'fixed': τ and ζ as given.  'spectrum': the generator replaces them from
+        the spectrum of the twin's constrained stiffness
+        (:mod:`panto_mj.twin.spectrum`): ζ = √λ_min critically damps the slowest
+        mode and τ = h·√λ_min·ρ/(1 − ρ) makes it decay by ``rho`` per step.
+    rho : float
+        Contraction per step of the slowest linear mode with rule 'spectrum' (0 < ρ < 1).
+        0.3 was chosen on bias extension of the specimen, 20×3 and 60×10 and
+        checked on eight held-out cases (other tests, lattices, stiffnesses:
+        ``benchmarks/spectrum.py``).  With the secant predictor: as many or
+        fewer steps than the hand-set τ = 3e-5 s, ζ = 1 in 6 of 8, 2–3 % more
+        in 2, and one case (20×3 point load, Eq. 16 stiffnesses) the hand-set
+        values do not settle.  With the quadratic predictor (the default):
+        2–15 % more steps in 4 of 8, the same in 3, and in that hard case 57
+        steps against 154 and an error of 1.7e-5 of max R against 1.3e-4 (over
+        the 1e-4 target).  Every spectrum-rule error is ≤ 1.7e-5 of max R.
     """
 
     timestep_s: float = 1.0
@@ -106,8 +122,14 @@ class Dynamics:
     solver_iterations: int = 200
     solver_tolerance: float = 1e-10
     grip_kp_N_per_mm: float | None = None
+    rule: str = "fixed"
+    rho: float = 0.3
 
     def __post_init__(self):
+        if self.rule not in ("fixed", "spectrum"):
+            raise MjcfError(f"dynamics rule = {self.rule!r}: use 'fixed' (tau_s, zeta as given) or 'spectrum'")
+        if not (np.isfinite(self.rho) and 0 < self.rho < 1):
+            raise MjcfError(f"dynamics rho = {self.rho!r}: the contraction per step must be in (0, 1)")
         for k in ("timestep_s", "tau_s", "constraint_timeconst_s", "solver_tolerance"):
             v = getattr(self, k)
             if not (np.isfinite(v) and v > 0):
@@ -168,11 +190,16 @@ def estimate_size(nx: int, ny: int, subdivisions: int) -> dict:
     n_seg = 2 * n_main
     n_links = n_seg * subdivisions
     nv = 2 * n_links + 3 * n_main
-    return {"n_main": n_main, "n_links": n_links, "nv": nv, "bytes": 32 * 2**20 + 24_000 * nv}
+    # bodies of the star layout (exact): world, two grips, one per link, one root per main node off the grips
+    bodies = 3 + 2 * nx * ny * subdivisions + n_main - 2 * (ny + 1)
+    return {"n_main": n_main, "n_links": n_links, "nv": nv, "bodies": bodies, "bytes": 32 * 2**20 + 24_000 * nv}
+
+
+MAX_BODIES = 65534      # MuJoCo's compiler: "number of bodies plus flexes must be less than 65534"
 
 
 def check_size(nx: int, ny: int, subdivisions: int, limit_bytes: int | None = None) -> dict:
-    """Raise :class:`MjcfError` if a twin of this lattice would not fit in memory."""
+    """Raise :class:`MjcfError` if a twin of this lattice would not fit in memory or exceeds MuJoCo's body limit."""
     est = estimate_size(nx, ny, subdivisions)
     if limit_bytes is None:
         try:
@@ -184,6 +211,11 @@ def check_size(nx: int, ny: int, subdivisions: int, limit_bytes: int | None = No
             f"a {nx}x{ny} lattice with {subdivisions} links per segment needs about "
             f"{est['bytes'] / 2**30:.1f} GiB ({est['n_links']} links, {est['nv']} MuJoCo dofs); "
             f"only {limit_bytes / 2**30:.1f} GiB is available: use a smaller --nx/--ny or fewer --subdivisions")
+    if est["bodies"] >= MAX_BODIES:
+        raise MjcfError(
+            f"a {nx}x{ny} lattice with {subdivisions} links per segment needs {est['bodies']} MuJoCo bodies; "
+            f"MuJoCo compiles fewer than {MAX_BODIES} (bodies plus flexes): use a smaller --nx/--ny or fewer "
+            f"--subdivisions (with 4 links per segment and ny = nx/6 the largest is about 204x34)")
     return est
 
 

@@ -42,14 +42,29 @@ How it is made fast and exact (each measured on the shipped models):
   from, so the settled state is that one: it is restored and all of the
   step's kinematics and forces belong to it (no extra forward pass).  Each
   point's residual, steps and gap are logged.
-* Predictor (default): each point starts from the secant extrapolation of
-  the last two settled states (positions, anchors, R) with zero velocity;
-  the first from an affine stretch along x.  ``predictor='none'`` only moves
-  the grip and lets the damped model follow (about twice the steps).
+* Predictor (default ``'quadratic'``): each point starts from the quadratic
+  (Lagrange) extrapolation in λ of the last three settled states (positions,
+  anchors, R) with zero velocity; the first point from the linear response
+  of the paper's model of the twin (one sparse solve; an affine stretch
+  along the travel for ``'secant'`` or when the metadata lacks it), the
+  second from the quadratic through rest, that linear response (the
+  tangent at rest) and the first point.  Its error is
+  O(Δλ³) against the secant's O(Δλ²): on 60×10 at 10 points the residual
+  at the start of a point drops from ~6e-5 N to ~2e-6 N, so a point takes
+  2 steps instead of 3 (35 → 26 steps).  The states extrapolated from are
+  not the recorded ones but those the confirming step reached (one more
+  step towards equilibrium, kept in ``Simulator.post``): their smaller
+  error is less amplified by the extrapolation weights, and on 60×10 the
+  predicted state is itself settled from the third point on, so a point
+  costs the one step that checks it (21 → 13 steps).  ``'secant'`` uses the last two
+  states; ``'none'`` only moves the grip and lets the damped model follow
+  (about twice the steps).
 """
 from __future__ import annotations
 
 import copy
+import dataclasses
+import math
 import sys
 import time
 
@@ -88,6 +103,12 @@ class Simulator:
 
     def __init__(self, source, options: SimOptions = SimOptions()):
         tw = source if isinstance(source, Twin) else read_twin(source)
+        if options.twin_dynamics:
+            own = tw.meta.get("dynamics") or {}
+            if not ("tau_s" in own and "zeta" in own):
+                raise SimError("twin_dynamics: this twin's metadata records no dynamics (tau_s, zeta); "
+                               "regenerate it with `panto-mj generate` or set tau_s and zeta")
+            options = dataclasses.replace(options, tau_s=float(own["tau_s"]), zeta=float(own["zeta"]))
         self.opt = o = options
         m = self.m = copy.deepcopy(tw.m)
         self.tw = Twin(m, tw.meta, tw.lattice, tw.point_body, tw.point_site, tw.copies,
@@ -115,6 +136,7 @@ class Simulator:
         self.rscale[hinge] = 1.0 / lat.link_length_mm
         self.grip_q = int(m.jnt_qposadr[m.dof_jntid[tw.grip_dof]])
         self.R = 0.0
+        self.post = None               # state reached by the step that confirmed the last settled point
 
     # ------------------------------------------------------------------ pieces
     def gaps(self) -> np.ndarray:
@@ -205,7 +227,12 @@ class Simulator:
             if n >= o.min_steps and ok_run >= o.settle_steps and not o.keep_last:
                 # the state the step started from is settled, and everything MuJoCo
                 # computed in the step (positions, forces, tendon lengths) belongs to
-                # it: go back to it, no extra forward pass needed
+                # it: go back to it, no extra forward pass needed.  The state the step
+                # reached (one more step closer to equilibrium) is kept in self.post as
+                # a better base for extrapolating to the next points
+                if o.anchor_correction:
+                    self._correct_anchors()
+                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), self.R, d.time)
                 d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
                 if len(self.C):
                     m.eq_data[self.C, 3:6] = pre[2]
@@ -234,6 +261,34 @@ class Simulator:
         if len(self.C):
             self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
         return s2[3] + w * (s2[3] - s1[3])
+
+    def extrapolate(self, hist, lam, order: int = 2, tangent=None):
+        """Start from the Lagrange extrapolation to ``lam`` of the last ``order`` + 1 settled states in
+        ``hist`` ((λ, state) pairs; fewer when ``hist`` is shorter): positions, connect anchors and R
+        extrapolated, velocities zeroed.  Order 1 is :meth:`secant`, or, from the rest state with
+        ``tangent`` (dq/dλ at rest), the quadratic through rest, that tangent and the last state.
+        Returns the extrapolated R (N), or None when two λ coincide."""
+        p = min(int(order), len(hist) - 1)
+        if p == 1 and tangent is not None and hist[0][0] == 0.0 and not np.any(hist[0][1][0]):
+            # from rest with a known tangent t (qpos per unit λ): q = λ·t + (q₁ − λ₁·t)·(λ/λ₁)²
+            R = self.secant(hist, lam)
+            (l1, s1) = hist[-1]
+            if R is not None and l1 > 0:
+                self.d.qpos[:] = lam * tangent + (s1[0] - l1 * tangent) * (lam / l1) ** 2
+            return R
+        if p <= 1:
+            return self.secant(hist, lam)
+        pts = hist[-(p + 1):]
+        ls = [float(lk) for lk, _ in pts]
+        self.restore(pts[-1][1])
+        if min(abs(a - b) for i, a in enumerate(ls) for b in ls[i + 1:]) <= 1e-15:
+            return None
+        w = [math.prod((lam - lj) / (li - lj) for j, lj in enumerate(ls) if j != i) for i, li in enumerate(ls)]
+        self.d.qpos[:] = sum(wi * st[0] for wi, (_, st) in zip(w, pts))
+        self.d.qvel[:] = 0.0
+        if len(self.C):
+            self.m.eq_data[self.C, 3:6] = sum(wi * st[2] for wi, (_, st) in zip(w, pts))
+        return float(sum(wi * st[3] for wi, (_, st) in zip(w, pts)))
 
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
@@ -281,9 +336,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         With a per-point log; ``status`` NOT_SETTLED or UNSTABLE says which point failed.
     """
     if overrides:
-        import dataclasses
         options = dataclasses.replace(options, **overrides)
     sim = Simulator(source, options)
+    options = sim.opt                  # with the twin's own τ and ζ when options.twin_dynamics
     lat = sim.tw.lattice
     lams = options.grid()
     n = len(lams)
@@ -294,6 +349,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     G = np.full(n, np.nan)
     log, status, message = [], SimStatus.SETTLED, f"all {n} points settled"
     hist = [(0.0, sim.save())]      # settled states: (λ, state)
+    tangent = None                  # dq/dλ at rest, from the first point's linear guess
     bar = _Progress(n) if options.progress else None
     total = 0
     t0 = time.perf_counter()
@@ -301,12 +357,19 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         steps_k, outcome = 0, None
         while True:
             R_guess = None
-            if options.predictor == "secant" and len(hist) >= 2:
-                R_guess = sim.secant(hist, lam)
-            elif options.predictor == "secant" and k == 0 and not np.any(hist[0][1][0]):
-                # first point from the reference pose: an affine stretch along x as the guess
+            if options.predictor != "none" and len(hist) >= 2:
+                R_guess = sim.extrapolate(hist, lam, 2 if options.predictor == "quadratic" else 1,
+                                          tangent if options.predictor == "quadratic" else None)
+            elif options.predictor != "none" and k == 0 and not np.any(hist[0][1][0]):
+                # first point from the reference pose: the linear response of the twin's model
+                # (quadratic predictor) or an affine stretch along the travel as the guess
                 sim.restore(hist[0][1])
-                sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw)))
+                guess = _linear_guess(sim.tw, lam * sim.u_max) if options.predictor == "quadratic" else None
+                linear = guess is not None
+                if not linear:
+                    guess = _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw))
+                sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
+                tangent = sim.d.qpos / lam if linear and lam != 0 else None
             else:
                 sim.restore(hist[-1][1])
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
@@ -338,7 +401,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             status = SimStatus.NOT_SETTLED
             message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
                        f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
-        hist.append((float(lam), sim.save()))
+        post = getattr(sim, "post", None) if settled and options.predictor == "quadratic" else None
+        hist.append((float(lam), post if post is not None else sim.save()))
+        sim.post = None
         if bar:
             bar.update(k + 1, f"lambda={lam:.3f} R={Rk:.5g} N steps={steps_k}")
     wall = time.perf_counter() - t0
@@ -346,6 +411,34 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
+
+
+def _linear_guess(tw, u_mm):
+    """Points of the linear response to the travel ``u_mm`` (mm) of the paper's model of the twin, or None.
+
+    The model of the lattice, stiffnesses a, b, s, bending law and test in the
+    twin's metadata (per-element edits of the file are ignored: this is only
+    a predictor); one sparse solve with its tangent at rest (Eq. 6 at q = 0):
+    dq = −K⁻¹·∂s/∂λ·λ.  On 60×10 the first point then takes 3 MuJoCo steps
+    instead of 8 from the affine stretch.  None when the metadata lacks them.
+    """
+    from ..model.assembly import Stiffness, build_model
+    from ..solve.solvers import factorize
+    meta = tw.meta
+    st = meta.get("stiffness") or {}
+    try:
+        model = build_model(tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
+                            u_max=float(meta["u_max_mm"]), bending=meta.get("bending") or "cosine",
+                            test=twin_test(tw))
+        lam = float(u_mm) / float(model.u_max)
+        ev = model.evaluate(np.zeros(model.n), 0.0)
+        dq = -factorize(ev.K)(ev.dsdl) * lam           # the reference solver's symmetric-mode SuperLU
+    except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError, np.linalg.LinAlgError):
+        return None
+    X = model.positions(dq, lam).reshape(-1, 2)
+    if not np.all(np.isfinite(X)) or X.shape != tw.lattice.X0.shape:
+        return None
+    return X
 
 
 def _affine_guess(lat, u_mm, test=None):
