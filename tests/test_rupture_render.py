@@ -197,6 +197,12 @@ def test_render_cli_draws_the_breaks_of_a_mujoco_rupture_recording(tmp_path, cap
     assert len(frames) == max(8, 2 * len(mj.events))
     first, last = (np.asarray(Image.open(f).convert("RGB")) for f in (frames[0], frames[-1]))
     assert len(_magenta(first)) == 0 and len(_magenta(last)) > 20
+    # the run itself renders the same way (render_history takes the twin's RuptureSimResult)
+    from panto_mj.viz.render import render_history
+    res = render_history(mj, tmp_path / "direct", frames=8, size=(320, 200), fmt="png")
+    assert len(res["frames"]) == len(frames)
+    img = np.asarray(Image.open(res["frames"][-1]).convert("RGB"))
+    assert len(_magenta(img)) > 20
     # a damaged states file is refused in one line
     states_path(tmp_path / "sim.csv").write_bytes(b"not a zip")
     assert main(["render", str(tmp_path / "sim.csv"), "--out", str(tmp_path / "r2"), "--quiet"]) == 2

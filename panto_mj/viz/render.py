@@ -41,6 +41,14 @@ __all__ = ["RenderError", "Style", "History", "LatticeRenderer", "history_from_p
 FORMATS = ("gif", "mp4", "png")
 
 
+def _through_rupture(source) -> bool:
+    """A run through rupture of either solver (RupturePath, or the twin's RuptureSimResult, which is not
+    imported here: it would import mujoco before :mod:`.gl` has checked MUJOCO_GL)."""
+    from ..solve.rupture_path import RupturePath
+    return isinstance(source, RupturePath) or (
+        type(source).__name__ == "RuptureSimResult" and all(hasattr(source, k) for k in ("events", "tags", "model", "X")))
+
+
 def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, size=(1280, 720),
                    fmt: str = "gif", style: Style = Style(), stiffness=None, u_max=None, fps: float | None = None,
                    progress: bool = False, prefix: str = "", stiffness_from: str = "given") -> dict:
@@ -98,10 +106,8 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
     if fmt == "mp4":
         _check_mp4()
     t0 = time.perf_counter()
-    from ..solve.rupture_path import RupturePath
-    from ..twin.rupture import RuptureSimResult
-    if isinstance(source, (RupturePath, RuptureSimResult)):   # every event before and after its drop,
-        hist, mont = rupture_histories(source, frames, lambdas)  # one montage panel per event
+    if _through_rupture(source):            # every event before and after its drop, one montage panel per event
+        hist, mont = rupture_histories(source, frames, lambdas)
     elif isinstance(source, tuple) and len(source) == 2 and all(isinstance(h, History) for h in source):
         hist, mont = source                                      # frames and montage chosen by the caller
     else:
