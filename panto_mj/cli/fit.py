@@ -52,6 +52,11 @@ def run(args) -> int:
         print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); would be identified by {f['would_identify']}")
     print("residual RMS: " + ", ".join(f"{k} {v:.4g}" for k, v in res.rms.items())
           + (f"; chi2/dof {res.chi2_dof:.3f}" if res.chi2_dof is not None else "; sigma estimated from the fit"))
+    if res.numerical_warnings:
+        from ..errors import NumericalWarnings
+        nw = NumericalWarnings()
+        nw.merge(res.numerical_warnings)
+        print(nw.summary(), file=sys.stderr)
     if len(recs) > 1:
         _report_joint(res, recs)
     print(f"wrote {args.out}")

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..errors import InputError
+from ..errors import InputError, NumericalWarnings
 from ..model.estimates import eq16
 from .forward import Forward, ForwardError
 from .identifiability import identifiability_flags
@@ -113,6 +113,7 @@ class FitResult:
     single: list = field(default_factory=list, repr=False)  # per recording: its own SE and correlations
     jacobian: np.ndarray = field(default=None, repr=False)   # whitened ∂r/∂x at the solution (x: log-params)
     identifiability: dict = field(default_factory=dict)       # flagged parameters (identifiability.py)
+    numerical_warnings: dict = field(default_factory=dict)    # floating-point warnings counted, by kind
 
     def per_recording(self) -> list:
         """Per recording: test label, residual RMS per channel (N, mm) and number of samples used."""
@@ -138,6 +139,7 @@ class FitResult:
             "n_forward_solves": self.n_solves, "n_sensitivity_passes": self.n_sensitivities,
             "seconds": round(self.seconds, 3),
             "identifiability": self.identifiability,
+            "numerical_warnings": self.numerical_warnings,
             "not_identified": sorted(self.identifiability),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
@@ -209,7 +211,22 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         ``jacobian(theta, names, base)`` (sensitivities, no solve per
         parameter); otherwise, or when that raises SensitivityError, from
         finite differences of warm-started solves.
+
+    Floating-point warnings of the forward solves (a trial step at an extreme
+    parameter may overflow before the solver reports the failure) are counted,
+    not printed: ``FitResult.numerical_warnings`` (kind → count).
     """
+    with NumericalWarnings() as nw:
+        res = _fit(recordings, spec, channels=channels, start=start, young_MPa=young_MPa, poisson=poisson,
+                   max_nfev=max_nfev, progress=progress, forward=forward)
+    res.numerical_warnings = dict(nw.counts)
+    return res
+
+
+def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: dict | None = None,
+        young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None,
+        forward=Forward) -> FitResult:
+    """:func:`fit` without the warning count (same parameters)."""
     t0 = time.perf_counter()
     recs = list(recordings)
     if not recs:
