@@ -105,3 +105,13 @@ def test_noise_is_as_stated(shipped, truth, name):
         rms = np.sqrt(np.mean(r ** 2))
         assert 0.8 * sig < rms < 1.2 * sig, (ch, rms / sig)
         assert abs(np.mean(r)) < 4 * sig / np.sqrt(r.size)             # unbiased
+
+
+def test_shipped_data_is_found_from_another_folder(tmp_path, monkeypatch):
+    """From outside the checkout (an editable install), data/ is the checkout's, beside the package."""
+    from pathlib import Path
+
+    from panto_mj.io.datafiles import data_dir
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("PANTO_MJ_DATA", raising=False)
+    assert data_dir() == Path(__file__).resolve().parents[1] / "data"

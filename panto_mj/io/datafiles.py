@@ -9,7 +9,7 @@ from ..errors import InputError
 
 def data_dir() -> Path:
     """``$PANTO_MJ_DATA``, else ``./data``, else the checkout's ``data/`` beside the package."""
-    cands = [os.environ.get("PANTO_MJ_DATA"), Path.cwd() / "data", Path(__file__).resolve().parents[1] / "data"]
+    cands = [os.environ.get("PANTO_MJ_DATA"), Path.cwd() / "data", Path(__file__).resolve().parents[2] / "data"]
     for c in cands:
         if c and (Path(c) / "paper_like.csv").exists():
             return Path(c)
