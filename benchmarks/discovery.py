@@ -59,6 +59,8 @@ def main():
                               "search_seconds": rep.get("selection", {}).get("search_seconds")}
         print(f"  {path.name}: {rep['verdict']} {[e['label'] for e in rep['effects']]} "
               f"({results[path.name]['seconds']:.0f} s)", file=sys.stderr, flush=True)
+        if args.json:                       # as it goes, so a stopped run keeps what it measured
+            Path(args.json).write_text(json.dumps(results, indent=1, default=str))
     if not results:
         return
     key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
@@ -75,13 +77,39 @@ def found_set(r):
     return {e["name"] for e in r["effects"]} if r["verdict"] in ("explained", "partial") else set()
 
 
+def true_list(truth):
+    """The key's effects as a list (one entry per effect: a defect at two places counts twice)."""
+    return sorted(e for e in truth.get("effects", [truth["verdict"]]) if e != "none")
+
+
+def found_list(r, truth):
+    """Found effects as a list; a defect placed where the key has none is marked 'local_defect (misplaced)'."""
+    if r["verdict"] not in ("explained", "partial"):
+        return []
+    where = truth.get("where") or {}
+    out = []
+    for e in r["effects"]:
+        name = e["name"]
+        if name == "local_defect":
+            w = e.get("where", {})
+            segs = [sorted(s) for s in where.get("segments", [])]
+            ok = (w.get("segments") and sorted(w["segments"][0]) in segs) or \
+                (not w.get("segments") and set(w.get("nodes", [])) <= set(where.get("nodes", [])))
+            name = name if ok else "local_defect (misplaced)"
+        out.append(name)
+    return sorted(out)
+
+
 def outcome(truth, found):
-    """Set-level outcome: right set / missing one / extra one / wrong."""
-    if truth == found:
+    """Outcome on the effects as multisets (defects with their places): right set / missing one /
+    extra one / wrong."""
+    from collections import Counter
+    t, f = Counter(truth), Counter(found)
+    if t == f:
         return "right set"
-    if found < truth and len(truth - found) == 1:
+    if not (f - t) and sum((t - f).values()) == 1:
         return "missing one"
-    if truth < found and len(found - truth) == 1:
+    if not (t - f) and sum((f - t).values()) == 1:
         return "extra one"
     return "wrong"
 
@@ -91,19 +119,20 @@ def evaluate(results, key):
     cols = ("right set", "missing one", "extra one", "wrong")
     groups = {}
     for n, r in results.items():
-        t = true_set(key[n])
+        t = true_list(key[n])
         g = "none" if not t else ("one effect" if len(t) == 1 else "two effects")
         if key[n].get("sparse"):
             g += " (sparse)"
-        groups.setdefault(g, {c: 0 for c in cols})[outcome(t, found_set(r))] += 1
+        groups.setdefault(g, {c: 0 for c in cols})[outcome(true_list(key[n]), found_list(r, key[n]))] += 1
     w = max(len(g) for g in groups)
     print("set-level confusion (rows: truth, columns: outcome)")
     print(" " * (w + 1) + " ".join(f"{c:>11}" for c in cols))
     for g in sorted(groups):
         print(f"{g:>{w}} " + " ".join(f"{groups[g][c]:>11}" for c in cols))
-    right = [n for n, r in results.items() if found_set(r) == true_set(key[n])]
+    right = [n for n, r in results.items() if outcome(true_list(key[n]), found_list(r, key[n])) == "right set"]
     nones = [n for n in results if not true_set(key[n])]
     false = [n for n in nones if found_set(results[n])]
+    print("(defects count with their places: one at a place the key does not name is 'misplaced')")
     print(f"\nright set {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
           f"false discoveries on none cases: {len(false)}/{len(nones)}"
           + (f" = {len(false) / len(nones):.0%}" if nones else ""))
@@ -120,8 +149,8 @@ def evaluate(results, key):
         for pname, true in rows:
             found = got.get(pname.split("@")[0]) if true is not None else None
             err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
-            print(f"{n:>10} {'+'.join(sorted(true_set(k))) or 'none':>36} "
-                  f"{'+'.join(sorted(found_set(r))) or r['verdict']:>36} {pname:>14} "
+            print(f"{n:>10} {'+'.join(true_list(k)) or 'none':>36} "
+                  f"{'+'.join(found_list(r, k)) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
                   f"{err} {r['seconds']:5.0f}")
     print("\ntime per recording (s) by lattice:")
@@ -131,7 +160,7 @@ def evaluate(results, key):
         by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
     for lat, ts in sorted(by.items()):
         print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
-    comp = [r["search_seconds"] for n, r in results.items() if len(true_set(key[n])) > 1 and r["search_seconds"]]
+    comp = [r["search_seconds"] for n, r in results.items() if len(true_list(key[n])) > 1 and r["search_seconds"]]
     if comp:
         print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "
               f"max {max(comp):.0f} s")
@@ -167,22 +196,32 @@ def calibration(n_per, jobs):
 
 def scaling(jobs):
     """Diagnosis time on larger lattices."""
-    from panto_mj.model.effects import GripCompliance
+    from panto_mj.model.effects import GripCompliance, PivotViscosity
     from panto_mj.model.lattice import Lattice
     from panto_mj.model.params import ModelSpec
     from panto_mj.identify.synthetic import synthetic_recording
     lat = Lattice(20, 3, 13.0, 4)
     u = np.linspace(0, 12, 80)
-    rows = [("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),
+    up = np.linspace(0, 12, 60)
+    hold = np.concatenate([up, np.full(20, 12.0), up[::-1][1:]])      # a cycle with a 20 s hold
+    rows = [("12x2 cycle + hold, pivot viscosity", synthetic_recording(
+                ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotViscosity()]),
+                {"a": 6.5, "b": 2.0, "s": 2.2, "c_visc": 1.0}, hold, t_s=np.arange(len(hold)) * 1.0, seed=7)),
+            ("12x2 cycle + hold, base model", synthetic_recording(
+                ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0), {"a": 6.5, "b": 2.0, "s": 2.2}, hold,
+                t_s=np.arange(len(hold)) * 1.0, seed=8)),
+            ("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),
             ("20x3 grip compliance 0.5 N/mm", synthetic_recording(
                 ModelSpec(lat, u_max=12.0, effects=[GripCompliance()]),
                 {"a": 6.5, "b": 2.0, "s": 2.2, "k_grip": 0.5}, u, seed=5))]
-    print(f"{'recording':>32} {'dofs':>6} {'verdict':>18} {'s':>6}")
+    print(f"{'recording':>36} {'dofs':>6} {'verdict':>12} {'effects':>24} {'s':>6}")
     for name, rec in rows:
         t0 = time.perf_counter()
         d = diagnose([rec], jobs=jobs)
         dofs = ModelSpec(rec.lattice, u_max=12.0).build({"a": 1, "b": 1, "s": 1}).n
-        print(f"{name:>32} {dofs:>6} {d.report['verdict']:>18} {time.perf_counter() - t0:6.0f}", flush=True)
+        eff = "+".join(e["label"] for e in d.report["effects"]) or "-"
+        print(f"{name:>36} {dofs:>6} {d.report['verdict']:>12} {eff:>24} {time.perf_counter() - t0:6.0f}",
+              flush=True)
 
 
 if __name__ == "__main__":

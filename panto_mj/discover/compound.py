@@ -4,6 +4,13 @@ Forward: start from the base fit; add the candidate whose joint refit (all
 parameters free) has the strongest evidence D against the current model
 (:func:`panto_mj.discover.selection.evidence`); stop when no addition is
 decisive (D ≥ −D_CRIT), when the fit is adequate, or at ``max_effects``.
+Each step tries first the best pivot and the best segment place of a score
+test at the current fit (:mod:`panto_mj.discover.score`; a place masked by
+another defect in the base fit shows once that one is in), then the pool's
+candidates (ordered by their single-effect evidence, one per kind first).
+The trials run in batches of one per worker; once a decisive trial fits
+every channel to noise (χ² per channel at p ≥ P_FLAG, white residuals) the
+later batches are not run: a later trial could only improve on a fit at noise.
 Backward: each selected effect is dropped in turn (the others refitted);
 an effect whose removal costs less than D_CRIT is no longer needed and goes.
 """
@@ -11,9 +18,10 @@ from __future__ import annotations
 
 import time
 
+from ..model.effects import all_locations
 from ..model.effects.compose import compatible
 from .locate import Z_WHITE, locate
-from .search import Task, run_tasks, start_for
+from .search import CoarseForward, Task, run_tasks, start_for
 from .selection import CHI2_ADEQUATE, D_CRIT, cv_evidence, evidence
 
 __all__ = ["forward_backward", "adequate", "JOINT_NFEV"]
@@ -39,7 +47,44 @@ def _sources(res, effects):
     return out
 
 
-def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, max_effects=3, max_trials=6):
+def _workers(jobs) -> int:
+    return max(1, int(getattr(jobs, "workers", jobs) or 1))
+
+
+def _batches(tasks, jobs):
+    """``tasks`` in consecutive batches of one task per worker (so the search can stop between them)."""
+    n = _workers(jobs)
+    return [tasks[i:i + n] for i in range(0, len(tasks), n)]
+
+
+def _adequate_addition(recs, cur, options) -> bool:
+    """True when some option so far is decisive against ``cur`` and fits to noise by the located tests
+    (every channel's χ² at p ≥ P_FLAG and white; stricter than :func:`adequate` on many samples)."""
+    return any(evidence(cur, res)["D"] < -D_CRIT and locate(recs, res)["fits_to_noise"] for _, res in options)
+
+
+def _rescored(recs, cur, chosen, srcs, have):
+    """Joint-refit tasks for the best pivot and the best segment place by the score test at ``cur``.
+
+    The pool's places were ranked against the base fit, where one defect can mask another (the base
+    a, b, s absorb both); at the current fit, with the chosen effects in, the next place shows."""
+    if not any(r.xy is not None for r in recs):
+        return []
+    from .score import best_places, score_places
+    out = []
+    scored = score_places(recs, cur, chosen, all_locations(recs[0].lattice), forward=CoarseForward)
+    for d in best_places(scored, 1):
+        effs = chosen + [d["place"]]
+        label = " + ".join(e.label() for e in effs)
+        if label in have:
+            continue
+        st = start_for(effs, {**srcs, d["place"].label(): {"defect_factor": d["factor_start"]}})
+        out.append(Task(label, effs, recs, st, max_nfev=JOINT_NFEV))
+    return out
+
+
+def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, max_effects=3, max_trials=6,
+                     stop_when_adequate=True, rescore_places=True):
     """Select effects from ``pool`` (single-effect results: dicts with 'effects', 'res').
 
     ``screened``: further single-effect results of short screening fits (not refitted); from the second
@@ -86,20 +131,30 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
                 kinds.add(kind)
             tries = (first + rest)[:max_trials]
             tasks = []
+            srcs = {**src, **_sources(cur, chosen)}
             for p in tries:
                 effs = chosen + p["effects"]
-                srcs = {**src, **_sources(cur, chosen)}
                 tasks.append(Task(" + ".join(e.label() for e in effs), effs, recs, start_for(effs, srcs),
                                   max_nfev=JOINT_NFEV))
-            say(f"forward step {len(chosen) + 1}: {len(tasks)} joint refits")
-            outs = run_tasks(tasks, jobs, say)
-            options = []
-            for t, o in zip(tasks, outs):
-                if "res" in o:
-                    options.append((t.effects, o["res"]))
-                    fits[tuple(sorted(e.label() for e in t.effects))] = o["res"]
-                else:
-                    trials.append({"effects": [e.label() for e in t.effects], "error": o["error"]})
+            if rescore_places:                        # the current fit's ranking of places goes first
+                tasks = _rescored(recs, cur, chosen, srcs, set()) + tasks
+                seen = set()
+                tasks = [t for t in tasks if not (t.label in seen or seen.add(t.label))]
+            say(f"forward step {len(chosen) + 1}: up to {len(tasks)} joint refits")
+            options, done = [], 0
+            for batch in _batches(tasks, jobs):
+                done += len(batch)
+                for t, o in zip(batch, run_tasks(batch, jobs, say)):
+                    if "res" in o:
+                        options.append((t.effects, o["res"]))
+                        fits[tuple(sorted(e.label() for e in t.effects))] = o["res"]
+                    else:
+                        trials.append({"effects": [e.label() for e in t.effects], "error": o["error"]})
+                if stop_when_adequate and _adequate_addition(recs, cur, options):
+                    if done < len(tasks):
+                        say(f"forward step {len(chosen) + 1}: a decisive addition fits to noise; "
+                            f"{len(tasks) - done} further trials not needed")
+                    break
         scored = []
         for effs, res in options:
             ev = evidence(cur, res)

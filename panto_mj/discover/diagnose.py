@@ -88,7 +88,7 @@ def _pool(recs, base, located, jobs, say, max_defects):
     """Stage 1 (screen every candidate) and stage 2 (refit the best few with every parameter free)."""
     lat = recs[0].lattice
     start = {k: base.params[k] for k in ("a", "b", "s")}
-    cands, locs, skipped = candidate_effects(recs, located, max_defects)
+    cands, locs, skipped = candidate_effects(recs, located, max_defects, base=base)
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
     k16 = eq16(1700.0, 0.4, lat)
     extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]

@@ -21,7 +21,7 @@ from ..model.effects.compose import compose
 from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
 
-__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for"]
+__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned"]
 
 
 class CoarseForward(Forward):
@@ -32,8 +32,13 @@ class CoarseForward(Forward):
         super().__init__(recording, spec, max_points=16)
 
 
-def candidate_effects(recs, located, max_defects=24):
-    """(effects, defect locations, skipped) to try; rate effects only when every recording has time."""
+def candidate_effects(recs, located, max_defects=24, base=None, places_per_kind=4):
+    """(effects, defect locations, skipped) to try; rate effects only when every recording has time.
+
+    On a lattice with more than ``max_defects`` places, the ``places_per_kind`` pivots and segments
+    that Rao's score test ranks best at the fit ``base`` are screened
+    (:func:`panto_mj.discover.score.score_places`; without ``base``, or when it cannot be formed, the
+    places next to the three worst-fitting nodes)."""
     lat = recs[0].lattice
     has_time = all(r.t_s is not None for r in recs)
     cands, skipped = [], []
@@ -48,12 +53,40 @@ def candidate_effects(recs, located, max_defects=24):
         skipped.append({"name": "local_defect", "skipped": "needs node positions to be placed"})
         return cands, [], skipped
     locs = all_locations(lat)
+    if len(locs) > max_defects and base is not None:
+        from .score import best_places, score_places
+        ranked = best_places(score_places(recs, base, [], locs, forward=CoarseForward), places_per_kind)
+        if ranked:
+            return cands, [d["place"] for d in ranked], skipped
     if len(locs) > max_defects and located.get("nodes"):
         # a large lattice: only the places next to the worst-fitting nodes
         hot = set(located["nodes"][:3])
         near = [d for d in locs if hot & set(d.where(lat)["nodes"])]
         locs = near or locs
     return cands, locs[:max_defects], skipped
+
+
+SEARCH_SAMPLES = 48     # samples a history model's grid of starting points is scored on
+
+
+def thinned(rec, max_samples=SEARCH_SAMPLES):
+    """``rec`` at about ``max_samples`` of its samples: every k-th, the last, and the two samples at each
+    change of phase (loading, unloading, hold), so every reversal and hold is kept; times stay the
+    recorded ones (a rate effect sees the same Δt in total).  The recording itself when it is short."""
+    n = len(rec.u_mm)
+    if n <= max_samples:
+        return rec
+    import copy
+    ph = rec.phases()
+    change = np.flatnonzero(ph[1:] != ph[:-1])
+    k = int(np.ceil(n / max_samples))
+    keep = np.unique(np.concatenate([np.arange(0, n, k), [n - 1], change, change + 1]))
+    out = copy.copy(rec)
+    out.u_mm, out.R_N = rec.u_mm[keep], rec.R_N[keep]
+    out.t_s = None if rec.t_s is None else rec.t_s[keep]
+    out.xy = None if rec.xy is None else rec.xy[keep]
+    out.extra_columns = {c: v[keep] for c, v in rec.extra_columns.items()}
+    return out
 
 
 def defect_fixed(defect, base_params):
@@ -94,7 +127,10 @@ class Task:
         out = {"label": self.label, "names": [e.name for e in self.effects], "effects": self.effects}
         try:
             if self.start == "search":
-                pts = search(recs, spec, grid_starts(spec, self.extra), recs[0].sigma, forward=self.forward, keep=2)
+                # the grid only ranks starting points: a history model scores them on a thinned recording
+                srecs = [thinned(r) for r in recs] if spec.stateful else recs
+                pts = search(srecs, spec, grid_starts(spec, self.extra), recs[0].sigma, forward=self.forward,
+                             keep=2)
                 starts = [th for _, th in pts] or [{}]
             else:
                 starts = [self.start] if isinstance(self.start, dict) else list(self.start)
