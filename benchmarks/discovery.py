@@ -50,10 +50,11 @@ def main():
         recs = [r for r in recs if r.name in keep]
     results = {}
     for path in recs:                       # blind: the key is read only after every diagnosis
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         d = diagnose([read_recording(path)], jobs=args.jobs)
         rep = d.report
         results[path.name] = {"verdict": rep["verdict"], "seconds": time.perf_counter() - t0,
+                              "cpu_seconds": cpu_seconds() - c0,
                               "effects": rep["effects"], "improved_fit": rep["improved_fit"],
                               "base_fit": rep["base_fit"], "located": rep["located"],
                               "search_seconds": rep.get("selection", {}).get("search_seconds")}
@@ -67,6 +68,14 @@ def main():
     evaluate(results, key)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def cpu_seconds():
+    """CPU time (s) of this process and of its finished worker processes: the cost of a diagnosis
+    whatever else loads the machine (the wall time on shared cores depends on the other jobs)."""
+    import resource
+    return sum(getattr(resource.getrusage(w), f) for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+               for f in ("ru_utime", "ru_stime"))
 
 
 def true_set(truth):
@@ -153,13 +162,15 @@ def evaluate(results, key):
                   f"{'+'.join(found_list(r, k)) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
                   f"{err} {r['seconds']:5.0f}")
-    print("\ntime per recording (s) by lattice:")
+    print("\ntime per recording (s) by lattice (wall; CPU of all processes, which the load does not change):")
     by = {}
     for n, r in results.items():
         lat = key[n]["lattice"]
-        by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
+        by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append((r["seconds"], r.get("cpu_seconds", np.nan)))
     for lat, ts in sorted(by.items()):
-        print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
+        w, c = np.array(ts).T
+        print(f"  {lat:>6}: {len(ts)} recordings, wall median {np.median(w):.0f}, max {max(w):.0f}; "
+              f"CPU median {np.median(c):.0f}, max {np.max(c):.0f}")
     comp = [r["search_seconds"] for n, r in results.items() if len(true_list(key[n])) > 1 and r["search_seconds"]]
     if comp:
         print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "

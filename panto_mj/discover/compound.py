@@ -7,7 +7,8 @@ decisive (D ≥ −D_CRIT), when the fit is adequate, or at ``max_effects``.
 Each step tries first the best pivot and the best segment place of a score
 test at the current fit (:mod:`panto_mj.discover.score`; a place masked by
 another defect in the base fit shows once that one is in), then the pool's
-candidates (ordered by their single-effect evidence, one per kind first).
+candidates (ordered by their single-effect evidence; one per kind, every
+kind, then others up to ``max_trials``).
 The trials run in batches of one per worker; once a decisive trial fits
 every channel to noise (χ² per channel at p ≥ P_FLAG, white residuals) the
 later batches are not run: a later trial could only improve on a fit at noise.
@@ -129,7 +130,10 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
                 kind = (e.name, getattr(e, "pivot", None) is not None)
                 (rest if kind in kinds else first).append(p)
                 kinds.add(kind)
-            tries = (first + rest)[:max_trials]
+            # every kind gets its trial: an effect that alone explains nothing (its single fit runs to
+            # the bound where it is off, because a soft a, b, s absorbed another effect) can be the one
+            # needed next to that other effect; further places or starts fill up to max_trials
+            tries = first + rest[:max(0, max_trials - len(first))]
             tasks = []
             srcs = {**src, **_sources(cur, chosen)}
             for p in tries:
