@@ -178,30 +178,56 @@ def evaluate(results, key):
 
 
 def calibration(n_per, jobs):
-    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json."""
+    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json.
+
+    Seeds, each a protocol the diagnosis meets, made and replicated by a code path other than the fit's:
+    A: paper specimen, monotonic to 12 mm at 0.1 mm/s (48 samples, time, force and pivot positions, σ
+    given), MuJoCo twin; B: paper specimen, a load-unload cycle (59 samples, force only, no time, no σ:
+    estimated), arc-length path; C: 10×2 lattice, monotonic (40 samples, force and positions, σ given),
+    MuJoCo twin, N/4 replicates (a 10×2 diagnosis costs several times more).
+    """
     from panto_mj.discover.calibrate import calibrate
+    from panto_mj.discover.generators import base_recording
     from panto_mj.discover.selection import D_CRIT, FDR_TARGET
-    from panto_mj.identify.synthetic import synthetic_recording
-    from panto_mj.model.lattice import paper_specimen
-    from panto_mj.model.params import ModelSpec
-    up = np.linspace(0, 12, 70)
-    u = np.concatenate([up, np.full(15, 12.0), up[::-1][1:]])
-    cyc = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u,
-                              t_s=np.arange(len(u)) * 1.0, seed=77, description="cycle with hold")
-    cyc.path = Path("synthetic_cycle")
-    seeds = [read_recording(ROOT / "data" / "paper_like"), read_recording(ROOT / "data" / "paper_like_force_only"),
-             cyc]
+    from panto_mj.model.lattice import Lattice, paper_specimen
+    th = {"a": 6.5, "b": 2.0, "s": 2.2}
+    lat = paper_specimen()
+    uA = np.linspace(0.25, 12, 48)
+    up = np.linspace(0.4, 12, 30)
+    uB = np.concatenate([up, up[::-1][1:]])
+    uC = np.linspace(0.3, 12, 40)
+    seeds = [("A: 6x1 monotonic, force+positions, time (MuJoCo)", "mujoco", n_per,
+              base_recording(lat, th, uA, t_s=uA / 0.1, seed=77, generator="mujoco")),
+             ("B: 6x1 cycle, force only, no time, no sigma (arc-length)", "riks", n_per,
+              base_recording(lat, th, uB, sigma_R=0.003, nodes="none", sigma_in_json=False, seed=78,
+                             generator="riks")),
+             ("C: 10x2 monotonic, force+positions (MuJoCo)", "mujoco", max(1, n_per // 4),
+              base_recording(Lattice(10, 2, 13.0, 4), th, uC, seed=79, generator="mujoco"))]
     t0 = time.perf_counter()
-    out = calibrate(seeds, n_per=n_per, jobs=jobs,
-                    progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
-    vals = np.array([r["min_delta_bic"] for r in out["null"]], float)
-    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(seeds)} seed recordings "
-          f"({time.perf_counter() - t0:.0f} s)")
+    rows, outs = [], []
+    for k, (name, gen, n, rec) in enumerate(seeds):
+        out = calibrate([rec], n_per=n, jobs=jobs, seed=1000 + 100 * k, generator=gen, names=[name],
+                        progress=lambda s: print("  " + s, file=sys.stderr, flush=True)) if n >= 5 else None
+        if out:
+            outs.append(out)
+            rows += out["null"]
+    from panto_mj.discover.selection import threshold_from_null
+    vals = np.array([r["min_delta_bic"] for r in rows], float)
+    out = {"null": rows, **threshold_from_null(vals)}
+    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(outs)} seed recordings "
+          f"({time.perf_counter() - t0:.0f} s); base-model data from the MuJoCo twin and the arc-length path, "
+          f"not the fit's forward model")
+    print(f"{'seed':>58} {'n':>4} {'5 %':>7} {'median':>7} {'min':>7} {'< -D_CRIT':>9}")
+    for name, *_ in seeds:
+        v = np.array([r["min_delta_bic"] for r in rows if r["seed_recording"] == name], float)
+        if len(v):
+            print(f"{name:>58} {len(v):>4} {np.quantile(v, 0.05):7.1f} {np.median(v):7.1f} {v.min():7.1f} "
+                  f"{int(np.sum(v < -D_CRIT)):>9}")
     print("smallest ΔBIC over every candidate, quantiles: " +
           ", ".join(f"{q:.0%} {np.quantile(vals, q):.1f}" for q in (0.05, 0.25, 0.5)))
     print(f"threshold for ≤ {FDR_TARGET:.0%} false discoveries: D_crit = {out['D_crit']:.1f} "
           f"(in use: {D_CRIT:g}); at D_CRIT: {out['false_at_D_CRIT']}/{out['n']} = {out['rate_at_D_CRIT']:.1%} "
-          f"(95 % upper bound {out['rate_upper95_at_D_CRIT']:.1%})")
+          f"(exact one-sided 95 % upper bound, Clopper–Pearson: {out['rate_upper95_at_D_CRIT']:.1%})")
     (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
