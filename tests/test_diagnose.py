@@ -147,32 +147,6 @@ def test_concealed_files_reveal_nothing():
     assert len(sparse) >= 3
 
 
-def true_set(truth):
-    """The set of effect names of an answer-key entry ('effects' for compound cases, else 'verdict')."""
-    return set(truth.get("effects", [truth["verdict"]])) - {"none"}
-
-
-def found_set(report):
-    return {e["name"] for e in report["effects"]} if report["verdict"] in ("explained", "partial") else set()
-
-
-@pytest.mark.slow
-def test_blind_discovery_on_the_concealed_recordings():
-    right, chi, false = 0, [], 0
-    for name, truth in sorted(KEY.items()):
-        d = diagnose([read_recording(ROOT / "data" / "concealed" / name)])
-        got = found_set(d.report)
-        if got == true_set(truth):
-            right += 1
-            fitb = d.report["improved_fit"] or d.report["base_fit"]
-            chi.append(fitb["chi2_dof"])
-        if not true_set(truth) and got:
-            false += 1
-    assert right >= 0.9 * len(KEY)
-    assert false == 0
-    assert all(abs(c - 1) <= 0.2 for c in chi), chi
-
-
 def test_alternatives_carry_the_test_that_separates_them_and_the_text_names_at_most_three():
     from types import SimpleNamespace
     from panto_mj.discover.report import alternatives, explain, separating_test

@@ -177,6 +177,18 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
         chosen, cur = list(effs), res
     dropped = []
     if len(chosen) >= 2:                               # backward pass
+        # the fits without one effect that are not at hand yet, all at once (one per worker)
+        need = []
+        for e in chosen:
+            rest = [x for x in chosen if x is not e]
+            if tuple(sorted(x.label() for x in rest)) not in fits:
+                need.append(Task(" + ".join(x.label() for x in rest), rest, recs,
+                                 start_for(rest, _sources(cur, chosen)), max_nfev=JOINT_NFEV))
+        if need:
+            say(f"backward pass: {len(need)} refits without one effect")
+        for t, o in zip(need, run_tasks(need, jobs, say) if need else []):
+            if "res" in o:
+                fits[tuple(sorted(x.label() for x in t.effects))] = o["res"]
         for e in list(chosen):
             rest = [x for x in chosen if x is not e]
             key = tuple(sorted(x.label() for x in rest))
