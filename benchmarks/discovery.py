@@ -188,7 +188,6 @@ def calibration(n_per, jobs):
     """
     from panto_mj.discover.calibrate import calibrate
     from panto_mj.discover.generators import base_recording
-    from panto_mj.discover.selection import D_CRIT, FDR_TARGET
     from panto_mj.model.lattice import Lattice, paper_specimen
     th = {"a": 6.5, "b": 2.0, "s": 2.2}
     lat = paper_specimen()
@@ -204,21 +203,24 @@ def calibration(n_per, jobs):
              ("C: 10x2 monotonic, force+positions (MuJoCo)", "mujoco", max(1, n_per // 4),
               base_recording(Lattice(10, 2, 13.0, 4), th, uC, seed=79, generator="mujoco"))]
     t0 = time.perf_counter()
-    rows, outs = [], []
+    rows = []
     for k, (name, gen, n, rec) in enumerate(seeds):
         out = calibrate([rec], n_per=n, jobs=jobs, seed=1000 + 100 * k, generator=gen, names=[name],
-                        progress=lambda s: print("  " + s, file=sys.stderr, flush=True)) if n >= 5 else None
-        if out:
-            outs.append(out)
-            rows += out["null"]
-    from panto_mj.discover.selection import threshold_from_null
+                        progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
+        rows += out["null"]
+        _calibration_table(rows, [s[0] for s in seeds[:k + 1]], time.perf_counter() - t0)   # after every seed
+
+
+def _calibration_table(rows, names, seconds):
+    """Print the null distribution so far and write it to benchmarks/calibration.json."""
+    from panto_mj.discover.selection import D_CRIT, FDR_TARGET, threshold_from_null
     vals = np.array([r["min_delta_bic"] for r in rows], float)
     out = {"null": rows, **threshold_from_null(vals)}
-    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(outs)} seed recordings "
-          f"({time.perf_counter() - t0:.0f} s); base-model data from the MuJoCo twin and the arc-length path, "
+    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(names)} seed recordings "
+          f"({seconds:.0f} s); base-model data from the MuJoCo twin and the arc-length path, "
           f"not the fit's forward model")
     print(f"{'seed':>58} {'n':>4} {'5 %':>7} {'median':>7} {'min':>7} {'< -D_CRIT':>9}")
-    for name, *_ in seeds:
+    for name in names:
         v = np.array([r["min_delta_bic"] for r in rows if r["seed_recording"] == name], float)
         if len(v):
             print(f"{name:>58} {len(v):>4} {np.quantile(v, 0.05):7.1f} {np.median(v):7.1f} {v.min():7.1f} "
@@ -227,7 +229,8 @@ def calibration(n_per, jobs):
           ", ".join(f"{q:.0%} {np.quantile(vals, q):.1f}" for q in (0.05, 0.25, 0.5)))
     print(f"threshold for ≤ {FDR_TARGET:.0%} false discoveries: D_crit = {out['D_crit']:.1f} "
           f"(in use: {D_CRIT:g}); at D_CRIT: {out['false_at_D_CRIT']}/{out['n']} = {out['rate_at_D_CRIT']:.1%} "
-          f"(exact one-sided 95 % upper bound, Clopper–Pearson: {out['rate_upper95_at_D_CRIT']:.1%})")
+          f"(exact one-sided 95 % upper bound, Clopper–Pearson: {out['rate_upper95_at_D_CRIT']:.1%})\n",
+          flush=True)
     (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
