@@ -153,10 +153,15 @@ def evaluate(results, key):
           f"{'err %':>6} {'s':>5}")
     for n in sorted(results):
         r, k = results[n], key[n]
-        got = {p: v for e in r["effects"] for p, v in e["parameters"].items()}
+        got, seen = {}, {}
+        for e in sorted(r["effects"], key=lambda e: e["label"]):   # the key's suffixes follow label order
+            for p, v in e["parameters"].items():
+                base = p.rsplit("_", 1)[0] if p[-2:-1] == "_" and p[-1].isdigit() else p
+                seen[base] = seen.get(base, 0) + 1
+                got[base if seen[base] == 1 else f"{base}_{seen[base]}"] = v
         rows = list(k["parameters"].items()) or [("-", None)]
         for pname, true in rows:
-            found = got.get(pname.split("@")[0]) if true is not None else None
+            found = got.get(pname) if true is not None else None
             err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
             print(f"{n:>10} {'+'.join(true_list(k)) or 'none':>36} "
                   f"{'+'.join(found_list(r, k)) or r['verdict']:>36} {pname:>14} "
@@ -254,14 +259,14 @@ def scaling(jobs):
             ("20x3 grip compliance 0.5 N/mm", synthetic_recording(
                 ModelSpec(lat, u_max=12.0, effects=[GripCompliance()]),
                 {"a": 6.5, "b": 2.0, "s": 2.2, "k_grip": 0.5}, u, seed=5))]
-    print(f"{'recording':>36} {'dofs':>6} {'verdict':>12} {'effects':>24} {'s':>6}")
+    print(f"{'recording':>36} {'dofs':>6} {'verdict':>12} {'effects':>24} {'wall s':>7} {'CPU s':>6}")
     for name, rec in rows:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         d = diagnose([rec], jobs=jobs)
         dofs = ModelSpec(rec.lattice, u_max=12.0).build({"a": 1, "b": 1, "s": 1}).n
         eff = "+".join(e["label"] for e in d.report["effects"]) or "-"
-        print(f"{name:>36} {dofs:>6} {d.report['verdict']:>12} {eff:>24} {time.perf_counter() - t0:6.0f}",
-              flush=True)
+        print(f"{name:>36} {dofs:>6} {d.report['verdict']:>12} {eff:>24} {time.perf_counter() - t0:7.0f} "
+              f"{cpu_seconds() - c0:6.0f}", flush=True)
 
 
 if __name__ == "__main__":
