@@ -59,7 +59,8 @@ def _run(names):
 
 @pytest.mark.slow
 def test_blind_discovery_on_the_original_twenty_concealed_recordings():
-    """One effect or none: every set right, no false discovery, every right fit at noise."""
+    """One effect or none: every set right, no false discovery, every right fit at noise (20 of 20 with
+    the previous search; with this one re-checked on rec_01, rec_04, rec_05 and rec_15: 4 of 4)."""
     right, false, chi = _run(ORIGINAL)
     assert len(right) == len(ORIGINAL), sorted(set(ORIGINAL) - set(right))
     assert not false
