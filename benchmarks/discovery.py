@@ -50,21 +50,32 @@ def main():
         recs = [r for r in recs if r.name in keep]
     results = {}
     for path in recs:                       # blind: the key is read only after every diagnosis
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         d = diagnose([read_recording(path)], jobs=args.jobs)
         rep = d.report
         results[path.name] = {"verdict": rep["verdict"], "seconds": time.perf_counter() - t0,
+                              "cpu_seconds": cpu_seconds() - c0,
                               "effects": rep["effects"], "improved_fit": rep["improved_fit"],
                               "base_fit": rep["base_fit"], "located": rep["located"],
                               "search_seconds": rep.get("selection", {}).get("search_seconds")}
         print(f"  {path.name}: {rep['verdict']} {[e['label'] for e in rep['effects']]} "
               f"({results[path.name]['seconds']:.0f} s)", file=sys.stderr, flush=True)
+        if args.json:                       # as it goes, so a stopped run keeps what it measured
+            Path(args.json).write_text(json.dumps(results, indent=1, default=str))
     if not results:
         return
     key = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
     evaluate(results, key)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def cpu_seconds():
+    """CPU time (s) of this process and of its finished worker processes: the cost of a diagnosis
+    whatever else loads the machine (the wall time on shared cores depends on the other jobs)."""
+    import resource
+    return sum(getattr(resource.getrusage(w), f) for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+               for f in ("ru_utime", "ru_stime"))
 
 
 def true_set(truth):
@@ -75,13 +86,39 @@ def found_set(r):
     return {e["name"] for e in r["effects"]} if r["verdict"] in ("explained", "partial") else set()
 
 
+def true_list(truth):
+    """The key's effects as a list (one entry per effect: a defect at two places counts twice)."""
+    return sorted(e for e in truth.get("effects", [truth["verdict"]]) if e != "none")
+
+
+def found_list(r, truth):
+    """Found effects as a list; a defect placed where the key has none is marked 'local_defect (misplaced)'."""
+    if r["verdict"] not in ("explained", "partial"):
+        return []
+    where = truth.get("where") or {}
+    out = []
+    for e in r["effects"]:
+        name = e["name"]
+        if name == "local_defect":
+            w = e.get("where", {})
+            segs = [sorted(s) for s in where.get("segments", [])]
+            ok = (w.get("segments") and sorted(w["segments"][0]) in segs) or \
+                (not w.get("segments") and set(w.get("nodes", [])) <= set(where.get("nodes", [])))
+            name = name if ok else "local_defect (misplaced)"
+        out.append(name)
+    return sorted(out)
+
+
 def outcome(truth, found):
-    """Set-level outcome: right set / missing one / extra one / wrong."""
-    if truth == found:
+    """Outcome on the effects as multisets (defects with their places): right set / missing one /
+    extra one / wrong."""
+    from collections import Counter
+    t, f = Counter(truth), Counter(found)
+    if t == f:
         return "right set"
-    if found < truth and len(truth - found) == 1:
+    if not (f - t) and sum((t - f).values()) == 1:
         return "missing one"
-    if truth < found and len(found - truth) == 1:
+    if not (t - f) and sum((f - t).values()) == 1:
         return "extra one"
     return "wrong"
 
@@ -91,19 +128,20 @@ def evaluate(results, key):
     cols = ("right set", "missing one", "extra one", "wrong")
     groups = {}
     for n, r in results.items():
-        t = true_set(key[n])
+        t = true_list(key[n])
         g = "none" if not t else ("one effect" if len(t) == 1 else "two effects")
         if key[n].get("sparse"):
             g += " (sparse)"
-        groups.setdefault(g, {c: 0 for c in cols})[outcome(t, found_set(r))] += 1
+        groups.setdefault(g, {c: 0 for c in cols})[outcome(true_list(key[n]), found_list(r, key[n]))] += 1
     w = max(len(g) for g in groups)
     print("set-level confusion (rows: truth, columns: outcome)")
     print(" " * (w + 1) + " ".join(f"{c:>11}" for c in cols))
     for g in sorted(groups):
         print(f"{g:>{w}} " + " ".join(f"{groups[g][c]:>11}" for c in cols))
-    right = [n for n, r in results.items() if found_set(r) == true_set(key[n])]
+    right = [n for n, r in results.items() if outcome(true_list(key[n]), found_list(r, key[n])) == "right set"]
     nones = [n for n in results if not true_set(key[n])]
     false = [n for n in nones if found_set(results[n])]
+    print("(defects count with their places: one at a place the key does not name is 'misplaced')")
     print(f"\nright set {len(right)}/{len(results)} = {len(right) / max(len(results), 1):.0%}; "
           f"false discoveries on none cases: {len(false)}/{len(nones)}"
           + (f" = {len(false) / len(nones):.0%}" if nones else ""))
@@ -115,74 +153,120 @@ def evaluate(results, key):
           f"{'err %':>6} {'s':>5}")
     for n in sorted(results):
         r, k = results[n], key[n]
-        got = {p: v for e in r["effects"] for p, v in e["parameters"].items()}
+        got, seen = {}, {}
+        for e in sorted(r["effects"], key=lambda e: e["label"]):   # the key's suffixes follow label order
+            for p, v in e["parameters"].items():
+                base = p.rsplit("_", 1)[0] if p[-2:-1] == "_" and p[-1].isdigit() else p
+                seen[base] = seen.get(base, 0) + 1
+                got[base if seen[base] == 1 else f"{base}_{seen[base]}"] = v
         rows = list(k["parameters"].items()) or [("-", None)]
         for pname, true in rows:
-            found = got.get(pname.split("@")[0]) if true is not None else None
+            found = got.get(pname) if true is not None else None
             err = f"{100 * (found - true) / true:6.1f}" if found is not None and true else "     -"
-            print(f"{n:>10} {'+'.join(sorted(true_set(k))) or 'none':>36} "
-                  f"{'+'.join(sorted(found_set(r))) or r['verdict']:>36} {pname:>14} "
+            print(f"{n:>10} {'+'.join(true_list(k)) or 'none':>36} "
+                  f"{'+'.join(found_list(r, k)) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
                   f"{err} {r['seconds']:5.0f}")
-    print("\ntime per recording (s) by lattice:")
+    print("\ntime per recording (s) by lattice (wall; CPU of all processes, which the load does not change):")
     by = {}
     for n, r in results.items():
         lat = key[n]["lattice"]
-        by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append(r["seconds"])
+        by.setdefault(f"{lat['nx']}x{lat['ny']}", []).append((r["seconds"], r.get("cpu_seconds", np.nan)))
     for lat, ts in sorted(by.items()):
-        print(f"  {lat:>6}: {len(ts)} recordings, median {np.median(ts):.0f}, max {max(ts):.0f}")
-    comp = [r["search_seconds"] for n, r in results.items() if len(true_set(key[n])) > 1 and r["search_seconds"]]
+        w, c = np.array(ts).T
+        print(f"  {lat:>6}: {len(ts)} recordings, wall median {np.median(w):.0f}, max {max(w):.0f}; "
+              f"CPU median {np.median(c):.0f}, max {np.max(c):.0f}")
+    comp = [r["search_seconds"] for n, r in results.items() if len(true_list(key[n])) > 1 and r["search_seconds"]]
     if comp:
         print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "
               f"max {max(comp):.0f} s")
 
 
 def calibration(n_per, jobs):
-    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json."""
+    """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json.
+
+    Seeds, each a protocol the diagnosis meets, made and replicated by a code path other than the fit's:
+    A: paper specimen, monotonic to 12 mm at 0.1 mm/s (48 samples, time, force and pivot positions, σ
+    given), MuJoCo twin; B: paper specimen, a load-unload cycle (59 samples, force only, no time, no σ:
+    estimated), arc-length path; C: 10×2 lattice, monotonic (40 samples, force and positions, σ given),
+    MuJoCo twin, N/4 replicates (a 10×2 diagnosis costs several times more).
+    """
     from panto_mj.discover.calibrate import calibrate
-    from panto_mj.discover.selection import D_CRIT, FDR_TARGET
-    from panto_mj.identify.synthetic import synthetic_recording
-    from panto_mj.model.lattice import paper_specimen
-    from panto_mj.model.params import ModelSpec
-    up = np.linspace(0, 12, 70)
-    u = np.concatenate([up, np.full(15, 12.0), up[::-1][1:]])
-    cyc = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u,
-                              t_s=np.arange(len(u)) * 1.0, seed=77, description="cycle with hold")
-    cyc.path = Path("synthetic_cycle")
-    seeds = [read_recording(ROOT / "data" / "paper_like"), read_recording(ROOT / "data" / "paper_like_force_only"),
-             cyc]
+    from panto_mj.discover.generators import base_recording
+    from panto_mj.model.lattice import Lattice, paper_specimen
+    th = {"a": 6.5, "b": 2.0, "s": 2.2}
+    lat = paper_specimen()
+    uA = np.linspace(0.25, 12, 48)
+    up = np.linspace(0.4, 12, 30)
+    uB = np.concatenate([up, up[::-1][1:]])
+    uC = np.linspace(0.3, 12, 40)
+    seeds = [("A: 6x1 monotonic, force+positions, time (MuJoCo)", "mujoco", n_per,
+              base_recording(lat, th, uA, t_s=uA / 0.1, seed=77, generator="mujoco")),
+             ("B: 6x1 cycle, force only, no time, no sigma (arc-length)", "riks", n_per,
+              base_recording(lat, th, uB, sigma_R=0.003, nodes="none", sigma_in_json=False, seed=78,
+                             generator="riks")),
+             ("C: 10x2 monotonic, force+positions (MuJoCo)", "mujoco", max(1, n_per // 4),
+              base_recording(Lattice(10, 2, 13.0, 4), th, uC, seed=79, generator="mujoco"))]
     t0 = time.perf_counter()
-    out = calibrate(seeds, n_per=n_per, jobs=jobs,
-                    progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
-    vals = np.array([r["min_delta_bic"] for r in out["null"]], float)
-    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(seeds)} seed recordings "
-          f"({time.perf_counter() - t0:.0f} s)")
+    rows = []
+    for k, (name, gen, n, rec) in enumerate(seeds):
+        out = calibrate([rec], n_per=n, jobs=jobs, seed=1000 + 100 * k, generator=gen, names=[name],
+                        progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
+        rows += out["null"]
+        _calibration_table(rows, [s[0] for s in seeds[:k + 1]], time.perf_counter() - t0)   # after every seed
+
+
+def _calibration_table(rows, names, seconds):
+    """Print the null distribution so far and write it to benchmarks/calibration.json."""
+    from panto_mj.discover.selection import D_CRIT, FDR_TARGET, threshold_from_null
+    vals = np.array([r["min_delta_bic"] for r in rows], float)
+    out = {"null": rows, **threshold_from_null(vals)}
+    print(f"parametric bootstrap of base fits: {len(vals)} replicates from {len(names)} seed recordings "
+          f"({seconds:.0f} s); base-model data from the MuJoCo twin and the arc-length path, "
+          f"not the fit's forward model")
+    print(f"{'seed':>58} {'n':>4} {'5 %':>7} {'median':>7} {'min':>7} {'< -D_CRIT':>9}")
+    for name in names:
+        v = np.array([r["min_delta_bic"] for r in rows if r["seed_recording"] == name], float)
+        if len(v):
+            print(f"{name:>58} {len(v):>4} {np.quantile(v, 0.05):7.1f} {np.median(v):7.1f} {v.min():7.1f} "
+                  f"{int(np.sum(v < -D_CRIT)):>9}")
     print("smallest ΔBIC over every candidate, quantiles: " +
           ", ".join(f"{q:.0%} {np.quantile(vals, q):.1f}" for q in (0.05, 0.25, 0.5)))
     print(f"threshold for ≤ {FDR_TARGET:.0%} false discoveries: D_crit = {out['D_crit']:.1f} "
           f"(in use: {D_CRIT:g}); at D_CRIT: {out['false_at_D_CRIT']}/{out['n']} = {out['rate_at_D_CRIT']:.1%} "
-          f"(95 % upper bound {out['rate_upper95_at_D_CRIT']:.1%})")
+          f"(exact one-sided 95 % upper bound, Clopper–Pearson: {out['rate_upper95_at_D_CRIT']:.1%})\n",
+          flush=True)
     (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
 def scaling(jobs):
     """Diagnosis time on larger lattices."""
-    from panto_mj.model.effects import GripCompliance
+    from panto_mj.model.effects import GripCompliance, PivotViscosity
     from panto_mj.model.lattice import Lattice
     from panto_mj.model.params import ModelSpec
     from panto_mj.identify.synthetic import synthetic_recording
     lat = Lattice(20, 3, 13.0, 4)
     u = np.linspace(0, 12, 80)
-    rows = [("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),
+    up = np.linspace(0, 12, 60)
+    hold = np.concatenate([up, np.full(20, 12.0), up[::-1][1:]])      # a cycle with a 20 s hold
+    rows = [("12x2 cycle + hold, pivot viscosity", synthetic_recording(
+                ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotViscosity()]),
+                {"a": 6.5, "b": 2.0, "s": 2.2, "c_visc": 1.0}, hold, t_s=np.arange(len(hold)) * 1.0, seed=7)),
+            ("12x2 cycle + hold, base model", synthetic_recording(
+                ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0), {"a": 6.5, "b": 2.0, "s": 2.2}, hold,
+                t_s=np.arange(len(hold)) * 1.0, seed=8)),
+            ("20x3 shipped (base model)", read_recording(ROOT / "data" / "lattice_20x3")),
             ("20x3 grip compliance 0.5 N/mm", synthetic_recording(
                 ModelSpec(lat, u_max=12.0, effects=[GripCompliance()]),
                 {"a": 6.5, "b": 2.0, "s": 2.2, "k_grip": 0.5}, u, seed=5))]
-    print(f"{'recording':>32} {'dofs':>6} {'verdict':>18} {'s':>6}")
+    print(f"{'recording':>36} {'dofs':>6} {'verdict':>12} {'effects':>24} {'wall s':>7} {'CPU s':>6}")
     for name, rec in rows:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         d = diagnose([rec], jobs=jobs)
         dofs = ModelSpec(rec.lattice, u_max=12.0).build({"a": 1, "b": 1, "s": 1}).n
-        print(f"{name:>32} {dofs:>6} {d.report['verdict']:>18} {time.perf_counter() - t0:6.0f}", flush=True)
+        eff = "+".join(e["label"] for e in d.report["effects"]) or "-"
+        print(f"{name:>36} {dofs:>6} {d.report['verdict']:>12} {eff:>24} {time.perf_counter() - t0:7.0f} "
+              f"{cpu_seconds() - c0:6.0f}", flush=True)
 
 
 if __name__ == "__main__":
