@@ -35,6 +35,7 @@ from ..model.estimates import eq16
 from .compound import adequate, forward_backward
 from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, effect_entry, explain, fit_block, removed_fraction
+from .rupture import attach_rupture, rupture_candidates
 from .search import CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
@@ -117,7 +118,8 @@ def _pool(recs, base, located, jobs, say, max_defects):
     say(f"refitting {len(refit)} leading candidates with every parameter free: "
         + ", ".join(t.label for t in refit))
     pool = run_tasks(refit, jobs, say)
-    return screen, pool, skipped
+    rup, rskip = rupture_candidates(recs, say)      # only when the recording shows force drops
+    return screen, pool + rup, skipped + rskip
 
 
 def _cand_row(c, base, screened_only=False):
@@ -211,6 +213,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     else:
         report["verdict"] = "unexplained"
     report["explanation"] = explain(report, base, located, note)
+    attach_rupture(report, improved, lat)
     report["seconds"] = round(time.perf_counter() - t0, 2)
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
 

@@ -20,6 +20,7 @@ from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance,
 from ..model.effects.compose import compose
 from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
+from .rupture_effect import is_rupture
 
 __all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for"]
 
@@ -82,6 +83,9 @@ class Task:
         self.extra, self.forward = list(extra or []), forward
 
     def __call__(self):
+        if any(is_rupture(e) for e in self.effects):      # thresholds held, fitted through the breaks
+            from .rupture import rupture_task_fit
+            return rupture_task_fit(self)
         # a trial step far from equilibrium can overflow before the solver reports the failure, which the
         # fit handles (it steps back); the warnings of such failed solves are not the user's business
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):

@@ -21,7 +21,8 @@ ORDER = ("local_defect", "axial_nonlinearity", "shear_nonlinearity", "pivot_plas
          "pivot_viscosity", "grip_compliance", "pivot_compliance")
 
 # pairs that cannot act together: plasticity replaces the pivot spring's law, the locking law sets it
-INCOMPATIBLE = {frozenset(("pivot_plasticity", "shear_nonlinearity"))}
+# pivots and fibers breaking are two accounts of the same drops: one rupture per model
+INCOMPATIBLE = {frozenset(("pivot_plasticity", "shear_nonlinearity")), frozenset(("pivot_rupture", "fiber_rupture"))}
 
 
 class Tagged(Effect):

@@ -1,0 +1,480 @@
+"""Rupture as a candidate of a diagnosis: which elements broke, at which threshold, with what uncertainty.
+
+A threshold makes χ² discontinuous (a sample jumps across a drop when the
+threshold moves past it), so it is never handed to a finite-difference
+least-squares Jacobian.  Instead, for each target (pivots on |ψ|, rad;
+links on axial strain, –):
+
+1. **Drops.**  :func:`panto_mj.discover.drops.detect_drops` (no drop: both
+   candidates are skipped with that reason; nothing else changes).
+2. **Intact fit** of a, b, s on the samples before the first drop.
+3. **Drop by drop** (greedy, in order): the model as broken so far is
+   followed to the sample before the drop; every intact element's criterion
+   is evaluated there (c_b) and at the sample after (c_a, same broken set).
+   The elements within ``CAND_WITHIN`` (15 %) of the largest c_a are the
+   candidates (a weaker element breaking first must have a threshold that
+   much lower; a Weibull modulus of 10 scatters thresholds by ~12 %).  Each
+   candidate is broken in turn at the sample after the drop and the sheet
+   followed over the samples up to the next drop (≤ ``WINDOW`` samples); its
+   χ² there (force, and positions when recorded) ranks it.  The best is
+   taken; every candidate within ``AMBIGUOUS_DCHI2`` (6, a likelihood ratio
+   of 20) of it is **equally plausible**, and the report says so (without
+   positions, symmetric elements give the same drop).  For links, every link
+   of the best one's segment is listed too: which link along a segment broke
+   changes only the bending and pivot torques at the segment's ends, which
+   the fitted b, s pin too loosely to claim it (the report names the segment).
+4. **Threshold.**  The element broke between the two samples, so its
+   threshold lies in [c_b, c_a]: the estimate is the middle, its standard
+   error the bracket's width/√12 (uniform within the bracket) combined with
+   the propagated uncertainty of a, b, s (first-order, from the intact
+   fit's covariance — not the whole-curve fit's, which holds the thresholds
+   and so ties a, b, s to the event timing — and finite differences of the
+   criterion, at the first drop; the same relative error at later drops).
+   Strain and angle thresholds inherit the weak identification of a (the
+   fibers barely stretch before breaking); the equivalent force or torque
+   threshold, fixed by equilibrium, is much better determined.
+   The same state gives the equivalent threshold in the other criterion of
+   the target (torque for pivots, N·mm; force for links, N): with the
+   linear laws of Eqs. 2–3 the two criteria predict the same breaks, so the
+   data cannot tell them apart, and the report says so.
+5. **Whole curve.**  a, b, s are refitted on every sample with the
+   thresholds held, through the rupture path
+   (:class:`panto_mj.identify.rupture_forward.RuptureForward`), so the fit
+   follows the sawtooth; its evidence D against the base fit is that of
+   every other candidate, with one parameter per broken element.  Steps 3–5
+   run twice (``PASSES``): the second time from the whole-curve a, b, s, which
+   the drop sizes pin better than the samples before the first drop.
+"""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..identify.fit import SOLVE_ERRORS, fit
+from ..identify.forward import Forward, ForwardError
+from ..identify.starts import grid_starts, search as grid_search
+from ..identify.rupture_forward import RuptureForward, broken_at, state_at
+from ..model.params import ModelSpec
+from ..model.rupture import anchor_free_fragments, break_elements, extend_positions
+from ..model.rupture.criteria import BoundCriterion
+from ..solve.relax import equilibrium
+from ..solve.rupture_path import RuptureOptions, solve_rupture_path
+from ..solve.solvers import NewtonOptions, Status
+from .drops import K_DROP, detect_drops
+from .rupture_effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
+
+__all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
+           "WINDOW", "TARGETS", "RUPTURE_NFEV"]
+
+CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the largest at the drop
+AMBIGUOUS_DCHI2 = 6.0   # candidates within this χ² of the best are equally plausible (likelihood ratio 20)
+WINDOW = 30             # samples after a drop that rank the candidates
+MAX_CANDIDATES = 16
+RUPTURE_NFEV = 4        # least-squares iterations of a fit through the rupture path (finite differences)
+PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
+JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (its parameters come from the intact samples)
+TARGETS = (("pivot", "angle", "torque"), ("link", "strain", "force"))
+_FWD_TOL_MM = 1e-2      # event location tolerance of the forward model, mm (samples are ≥ 0.05 mm apart)
+
+
+def _truncate(rec, n):
+    """The first n samples of a recording."""
+    cut = lambda a: None if a is None else np.asarray(a)[:n]
+    return dataclasses.replace(rec, u_mm=cut(rec.u_mm), R_N=cut(rec.R_N), t_s=cut(rec.t_s), xy=cut(rec.xy),
+                               extra_columns={k: cut(v) for k, v in rec.extra_columns.items()})
+
+
+class _Coarse(Forward):
+    """The intact sheet's forward model of a diagnosis (16-point grid, as ``search.CoarseForward``)."""
+
+    def __init__(self, recording, spec=None):
+        super().__init__(recording, spec, max_points=16)
+
+
+class _Forward(RuptureForward):
+    def __init__(self, recording, spec=None):
+        super().__init__(recording, spec, max_points=40, tol_mm=_FWD_TOL_MM)
+
+
+def _criterion(target, criterion, lattice):
+    n = len(lattice.pivots) if target == "pivot" else len(lattice.links)
+    return BoundCriterion(target, criterion, "", np.ones(n), criterion)
+
+
+def _observed(M, q, lam, nodes):
+    return M.evaluate(q, lam, hessian=False).R, M.main_positions(M.positions(q, lam))[nodes]
+
+
+def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
+    """χ² of the changes from the sample before the drop over the samples idx, the sheet followed on
+    the broken model M from (q, λ0): (data_i − data_b) − (model_i − model_b), force and positions.
+    ``ref`` = (sample b, model R at b, model positions at b).  Changes, not levels: a bias of the fitted
+    a, b, s common to every candidate cancels."""
+    sR = rec.sigma["R_N"]
+    sx = rec.sigma.get("xy_mm")
+    nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
+    b, Rb, Xb = ref
+    chi, opts = 0.0, NewtonOptions()
+    r = equilibrium(M, q, lam0, opts)
+    q = r.u
+    for i in idx:
+        lam = float(rec.u_mm[i]) / u_max
+        r = equilibrium(M, q, lam, opts)
+        if r.status is not Status.CONVERGED:
+            return np.inf
+        q = r.u
+        R, X = _observed(M, q, lam, nodes)
+        if np.isfinite(rec.R_N[i]) and np.isfinite(rec.R_N[b]):
+            chi += (((rec.R_N[i] - rec.R_N[b]) - (R - Rb)) / sR) ** 2
+        if sx and len(nodes):
+            d = (rec.xy[i, nodes] - rec.xy[b, nodes]) - (X - Xb)
+            d = d[np.isfinite(d)]
+            chi += float(d @ d) / sx ** 2
+    return chi
+
+
+class _Greedy:
+    """The drop-by-drop estimation of one target (see the module docstring)."""
+
+    def __init__(self, rec, drops, theta, cov, target, criterion, other, others=(), chosen=None):
+        self.rec, self.drops, self.theta, self.cov = rec, drops, dict(theta), cov
+        self.others, self.chosen = list(others), chosen
+        self.target, self.criterion, self.other = target, criterion, other
+        self.lat = rec.lattice
+        self.u_max = float(np.max(rec.u_mm))
+        self.crit = _criterion(target, criterion, self.lat)
+        self.crit_other = _criterion(target, other, self.lat)
+        self.elements, self.values, self.per_drop = [], [], []
+
+    def model(self, theta=None):
+        from ..model.effects.compose import compose
+        eff = FoundRupture(self.target, self.criterion, self.elements, self.values)
+        comp = compose(self.others + [eff])
+        spec = ModelSpec(self.lat, u_max=self.u_max, effects=comp)
+        return spec.build({**(theta or self.theta), **fixed_thresholds(comp)})
+
+    def states(self, model, lam_b, lam_a):
+        """(M, q at λ_b, q at λ_a, X_b, X_a): the model as broken so far, before and after the drop's samples."""
+        grid = np.unique(np.concatenate([np.linspace(0.0, lam_b, 25), [lam_b]]))
+        path = solve_rupture_path(model, lams=grid, options=RuptureOptions(tol_mm=_FWD_TOL_MM))
+        if path.status is not Status.CONVERGED or path.lam[-1] < lam_b - 1e-12:
+            raise ForwardError(f"the sheet separated before u = {lam_b * self.u_max:.4g} mm ({path.message})")
+        M, qb = state_at(model, path, lam_b)
+        r = equilibrium(M, qb, lam_a, NewtonOptions())
+        return M, qb, r.u, path
+
+    def values_at(self, M, q, lam, crit):
+        v = crit.measure(M, M.positions(q, lam))
+        return v
+
+    def step(self, k, d):
+        rec, u_max = self.rec, self.u_max
+        lam_b, lam_a = d.u_before_mm / u_max, d.u_after_mm / u_max
+        model = self.model()
+        M, qb, qa, path = self.states(model, lam_b, lam_a)
+        cb = self.values_at(M, qb, lam_b, self.crit)
+        ca = self.values_at(M, qa, lam_a, self.crit)
+        done = list(self.elements)
+        ca_m = ca.copy()
+        ca_m[done] = -np.inf
+        top = float(np.max(ca_m))
+        order = np.argsort(-ca_m)
+        cand = [int(e) for e in order if ca_m[e] >= (1 - CAND_WITHIN) * top][:MAX_CANDIDATES]
+        ties = [int(e) for e in order if ca_m[e] >= top * (1 - 1e-6)]
+        cand = list(dict.fromkeys(ties + cand))
+        if self.chosen is not None:                    # re-bracketing: the element is known
+            cand = [self.chosen[k]]
+        nxt = self.drops[k + 1].before if k + 1 < len(self.drops) else len(rec.u_mm) - 1
+        idx = np.arange(d.after, min(nxt, d.after + WINDOW - 1) + 1)
+        piv, links = broken_at(path, lam_b, self.lat)
+        nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
+        ref = (d.before, *_observed(M, qb, lam_b, nodes))
+        chi = {}
+        for e in (cand if len(cand) > 1 else []):
+            p2, l2 = (piv + [int(self.lat.pivots[e])], links) if self.target == "pivot" else (piv, links + [e])
+            Me = break_elements(model, pivots=p2, links=l2)
+            X = extend_positions(M.positions(qa, lam_a), M, Me)
+            Me, _ = anchor_free_fragments(Me, X)
+            chi[e] = _window_chi2(Me, Me.displacements(X), lam_a, rec, idx, u_max, ref)
+        if not chi:
+            chi = {cand[0]: 0.0}
+        best = min(chi, key=chi.get)
+        plaus = [e for e in chi if chi[e] - chi[best] <= AMBIGUOUS_DCHI2]
+        if self.target == "link":                      # the place along a segment is not claimed (see above)
+            seg = self.lat.link_segment
+            plaus += [e for e in chi if seg[e] == seg[best] and e not in plaus]
+        plaus = sorted(plaus, key=lambda e: chi[e])
+        lo, hi = float(cb[best]), float(ca[best])
+        thr = 0.5 * (lo + hi)
+        se_b = abs(hi - lo) / np.sqrt(12.0)
+        se_p = self.propagated(best, lam_b, lam_a, thr, lo, hi) if k == 0 else self.per_drop[0]["se_params_rel"] * thr
+        se = float(np.hypot(se_b, se_p))
+        ob = self.values_at(M, qb, lam_b, self.crit_other)[best]
+        oa = self.values_at(M, qa, lam_a, self.crit_other)[best]
+        self.elements.append(best)
+        self.values.append(thr)
+        desc = self.crit.describe_element(self.lat, best)
+        self.per_drop.append({
+            "drop": k + 1, "u_before_mm": d.u_before_mm, "u_after_mm": d.u_after_mm, "R_before_N": d.R_before_N,
+            "R_after_N": d.R_after_N, "size_N": d.size_N, "z": d.z,
+            "element": desc, "threshold": thr, "stderr": se, "bracket": [lo, hi], "se_bracket": se_b,
+            "se_params": se_p, "se_params_rel": se_p / thr if thr else 0.0,
+            "equivalent": {"criterion": self.other, "threshold": 0.5 * (ob + oa), "bracket": [float(ob), float(oa)]},
+            "candidates": len(cand), "window_samples": int(len(idx)),
+            "equally_plausible": [self.crit.describe_element(self.lat, e) for e in plaus],
+            "delta_chi2": {str(self._where(e)): float(chi[e] - chi[best]) for e in sorted(chi, key=chi.get)[:6]},
+        })
+
+    def _where(self, e):
+        d = self.crit.describe_element(self.lat, e)
+        return d["node"] if d["kind"] == "pivot" else f"{d['segment'][0]}-{d['segment'][1]}#{d['link_in_segment']}"
+
+    def propagated(self, e, lam_b, lam_a, thr, lo, hi):
+        """First-order standard error of the criterion of element e at the drop from cov(a, b, s)."""
+        if self.cov is None:
+            return 0.0
+        lam_m = 0.5 * (lam_b + lam_a)
+        g = np.zeros(3)
+        for j, nm in enumerate(("a", "b", "s")):
+            h = 1e-3 * self.theta[nm]
+            vals = []
+            for sgn in (1, -1):
+                th = {**self.theta, nm: self.theta[nm] + sgn * h}
+                M, qb, qa, _ = self.states(self.model(th), lam_b, lam_a)
+                r = equilibrium(M, qb, lam_m, NewtonOptions())
+                vals.append(self.values_at(M, r.u, lam_m, self.crit)[e])
+            g[j] = (vals[0] - vals[1]) / (2 * h)
+        return float(np.sqrt(max(g @ self.cov @ g, 0.0)))
+
+
+def _cov(res):
+    names = ("a", "b", "s")
+    if not all(n in res.names for n in names):
+        return None
+    ix = [res.names.index(n) for n in names]
+    sd = np.array([res.stderr[n] or 0.0 for n in names])
+    C = np.asarray(res.corr)[np.ix_(ix, ix)]
+    if not np.all(np.isfinite(C)):
+        return None
+    return C * np.outer(sd, sd)
+
+
+def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict:
+    """Estimate the rupture of one recording (σ in ``rec.sigma``) for one target (see the module docstring).
+
+    Returns {'effect': FoundRupture, 'res': FitResult (whole curve, thresholds held), 'intact': FitResult
+    (pre-drop samples), 'drops': [Drop]}; raises ValueError when the recording has no drop.
+    """
+    say = progress or (lambda s: None)
+    crit, other = {"pivot": ("angle", "torque"), "link": ("strain", "force")}[target]
+    criterion = criterion or crit
+    if criterion != crit:
+        crit, other = criterion, crit
+    drops = detect_drops(rec, rec.sigma["R_N"])
+    if not drops:
+        raise ValueError("the recording shows no force drop (see panto_mj.discover.drops): nothing broke")
+    pre = _truncate(rec, drops[0].before + 1)
+    if np.isfinite(pre.R_N).sum() < 10:
+        raise ValueError(f"only {np.isfinite(pre.R_N).sum()} force samples before the first drop "
+                         f"(u = {drops[0].u_after_mm:.4g} mm): too few to fit the intact sheet")
+    say(f"{target} rupture: intact fit on the {drops[0].before + 1} samples before the first drop")
+    intact = _intact_fit(pre)
+    theta = {k: intact.params[k] for k in ("a", "b", "s")}
+    cov = _cov(intact)
+    best = None
+    for rnd in range(PASSES):
+        g = _Greedy(rec, drops, theta, cov, target, crit, other)
+        for k, d in enumerate(drops):
+            g.step(k, d)
+            say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
+                f"{g._where(g.elements[-1])} ({len(g.per_drop[-1]['equally_plausible'])} equally plausible)")
+        info = {"drops": g.per_drop, "criterion": crit, "k_drop": K_DROP, "positions": rec.xy is not None,
+                "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd + 1,
+                "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1)}
+        eff = FoundRupture(target, crit, g.elements, g.values, info)
+        say(f"{target} rupture (pass {rnd + 1}): whole-curve fit through the rupture path")
+        res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
+        if best is None or res.chi2 < best[1].chi2:
+            best = (eff, res)
+        theta = {k: res.params[k] for k in ("a", "b", "s")}
+        # cov stays the intact fit's: with the thresholds held, the whole-curve fit pins a, b, s through
+        # the event timing too, a constraint that is the thresholds' own and would shrink their SE
+    eff, res = best
+    return {"effect": eff, "res": res, "intact": intact, "drops": drops}
+
+
+def _intact_fit(pre, keep=4):
+    """Base fit of the samples before the first drop: from the paper's path and from the ``keep`` best
+    points of a grid of a : b : s ratios (one start can land in a wrong minimum), the smallest χ²."""
+    best = fit([pre], forward=_Coarse)
+    pts = grid_search([pre], best.spec, grid_starts(best.spec), best.sigma, forward=_Coarse, keep=keep)
+    for _, st in pts:
+        try:
+            other = fit([pre], best.spec, start=st, forward=_Coarse)
+        except SOLVE_ERRORS:
+            continue
+        if other.chi2 < best.chi2:
+            best = other
+    return best
+
+
+def _fit_through(recs, effects, start, max_nfev, fixed=None):
+    """Fit of every free parameter but the thresholds through the rupture path; thresholds added to
+    ``names`` (they count in the evidence penalty) with their standard errors from the estimation."""
+    from ..model.effects.compose import compose
+    comp = compose(effects)
+    thr = fixed_thresholds(comp)
+    umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
+    spec = ModelSpec(recs[0].lattice, u_max=umax, effects=comp, fixed={**(fixed or {}), **thr})
+    res = fit(recs, spec, start={k: v for k, v in start.items() if k not in spec.fixed}, max_nfev=max_nfev,
+              forward=_Forward)
+    se = {}
+    for e in comp:
+        inner = getattr(e, "inner", e)
+        if isinstance(inner, FoundRupture):
+            for p, q, dd in zip(inner.params, e.params, inner.info.get("drops", [])):
+                se[q.name] = dd["stderr"]
+    res.names = list(res.names) + list(thr)
+    res.stderr = {**res.stderr, **se}
+    res.units = {**res.units, **{p.name: p.unit for p in spec.params}}
+    return res
+
+
+def rupture_candidates(recs, progress=None):
+    """(pool entries, skipped rows) of the rupture candidates of a diagnosis (σ already set on ``recs``)."""
+    if len(recs) != 1:
+        why = "rupture is estimated on one recording (each specimen breaks its own way)"
+        return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
+    rec = recs[0]
+    if np.any(np.asarray(rec.u_mm) < 0):
+        return [], [{"name": n, "skipped": "rupture is followed in tension only (the recording has u < 0)"}
+                    for n in RUPTURE_NAMES]
+    drops = detect_drops(rec, rec.sigma["R_N"])
+    if not drops:
+        why = (f"no force drop (no loading step with a force fall beyond {K_DROP:g}·√2·σ_R): nothing broke")
+        return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
+    pool = []
+    for target, crit, _ in TARGETS:
+        name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
+        try:
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                out = estimate_rupture(rec, target, crit, progress)
+            pool.append({"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"]})
+        except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
+            pool.append({"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"})
+    return pool, []
+
+
+def rupture_task_fit(task) -> dict:
+    """A :class:`panto_mj.discover.search.Task` whose effects include a found rupture (a joint refit).
+
+    The other effects' parameters and a, b, s are fitted on the samples before the first drop (the
+    intact sheet, fast sensitivities); the thresholds of the same elements are re-bracketed on that
+    model (the other effect changes the criterion at the drops); the whole curve is then evaluated
+    through the rupture path with ``JOINT_RUPTURE_NFEV`` least-squares iterations.
+    """
+    from ..model.effects.compose import compose
+    out = {"label": task.label, "names": [e.name for e in task.effects], "effects": task.effects}
+    try:
+        rup = [getattr(e, "inner", e) for e in task.effects if is_rupture(e)]
+        others = [getattr(e, "inner", e) for e in task.effects if not is_rupture(e)]
+        if len(rup) != 1 or len(task.recs) != 1:
+            raise ValueError("a rupture fit takes one found rupture and one recording")
+        r, rec = rup[0], task.recs[0]
+        start = task.start if isinstance(task.start, dict) else (list(task.start) or [{}])[0]
+        if not isinstance(start, dict):
+            raise ValueError("a rupture fit needs starting values (the thresholds come from the drops)")
+        drops = detect_drops(rec, rec.sigma["R_N"])
+        if len(drops) != len(r.elements):
+            raise ValueError(f"{len(drops)} drops but {len(r.elements)} broken elements")
+        pre = _truncate(rec, drops[0].before + 1)
+        comp = compose(others)
+        spec = ModelSpec(rec.lattice, u_max=float(np.max(np.abs(pre.u_mm))), effects=comp, fixed=dict(task.fixed))
+        names = {p.name for p in spec.free_params}
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            intact = fit([pre], spec, start={k: v for k, v in start.items() if k in names},
+                         max_nfev=task.max_nfev, forward=_Coarse)
+            theta = {k: v for k, v in intact.params.items()}
+            other = {"angle": "torque", "torque": "angle", "strain": "force", "force": "strain"}[r.criterion]
+            g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others,
+                        chosen=list(r.elements))
+            for k, d in enumerate(drops):
+                g.step(k, d)
+            for old, new in zip(r.info.get("drops", []), g.per_drop):
+                new["equally_plausible"], new["delta_chi2"] = old["equally_plausible"], old["delta_chi2"]
+            info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta)}
+            eff = FoundRupture(r.target, r.criterion, g.elements, g.values, info)
+            res = _fit_through(task.recs, others + [eff], theta, JOINT_RUPTURE_NFEV, task.fixed)
+        res.log = []
+        out["res"], out["alt_params"] = res, None
+    except Exception as exc:  # a candidate that cannot be fitted is reported, not fatal
+        out["error"] = f"{type(exc).__name__}: {exc}"
+    return out
+
+
+def has_rupture(effects) -> bool:
+    return any(is_rupture(e) for e in effects)
+
+
+def rupture_report(entry, effect) -> dict:
+    """The report fields of a found rupture (added to its effect entry)."""
+    info = effect.info
+    drops = info.get("drops", [])
+    amb = [d for d in drops if len(d["equally_plausible"]) > 1]
+    return {"criterion": info.get("criterion"), "drops": drops,
+            "criterion_note": (f"with the linear laws of Eqs. 2–3 the {info.get('criterion')} criterion and "
+                               f"its equivalent ({drops[0]['equivalent']['criterion']}) predict the same breaks; "
+                               f"each drop lists the equivalent threshold") if drops else "",
+            "ambiguous": bool(amb),
+            "ambiguity_note": ("; ".join(
+                f"drop {d['drop']}: {len(d['equally_plausible'])} elements are equally plausible "
+                f"({', '.join(_elem(x) for x in d['equally_plausible'][:8])}"
+                f"{', …' if len(d['equally_plausible']) > 8 else ''}) — "
+                + ("the drop sizes cannot tell them apart (no positions)" if not info.get("positions")
+                   else "positions do not tell them apart") for d in amb) or "each drop names one element"),
+            "lower_bound_unbroken": info.get("lower_bound_unbroken")}
+
+
+def _elem(d):
+    return f"pivot {d['node']}" if d["kind"] == "pivot" else \
+        f"link {d['link_in_segment']} of segment {d['segment'][0]}-{d['segment'][1]}"
+
+
+__all__ += ["has_rupture", "rupture_report"]
+
+
+def attach_rupture(report, improved, lattice) -> None:
+    """Add the ``rupture`` block (drops, elements, thresholds ± SE, ambiguity) to every selected rupture
+    effect of a diagnosis report, its broken elements as ``where``, and one sentence per rupture to the
+    explanation."""
+    if improved is None:
+        return
+    found = {}
+    for e in improved.spec.effects:
+        inner = getattr(e, "inner", e)
+        if isinstance(inner, FoundRupture):
+            found[inner.name] = inner
+    lines = []
+    for ent in report.get("effects", []):
+        eff = found.get(ent["name"])
+        if eff is None:
+            continue
+        ent["rupture"] = rupture_report(ent, eff)
+        ent["where"] = eff.where(lattice)
+        drops = eff.info.get("drops", [])
+        unit = eff.unit
+        parts = []
+        for d in drops[:3]:
+            eq = d["equivalent"]
+            parts.append(f"drop {d['drop']} at u = {d['u_after_mm']:.3g} mm ({d['size_N']:.3g} N): {_elem(d['element'])}"
+                         f" at {eff.criterion} {d['threshold']:.4g} ± {d['stderr']:.2g} {unit}"
+                         f" (≡ {eq['criterion']} {eq['threshold']:.4g})")
+        more = f"; {len(drops) - 3} more drops in the report" if len(drops) > 3 else ""
+        lines.append(f"Rupture ({eff.name}, {len(drops)} force drop{'s' if len(drops) != 1 else ''}): "
+                     + "; ".join(parts) + more + ". " + ent["rupture"]["ambiguity_note"].capitalize() + ".")
+    if lines:
+        report["explanation"] = (report.get("explanation", "") + " " + " ".join(lines)).strip()
+
+
+__all__ += ["attach_rupture"]
