@@ -93,6 +93,8 @@ def evaluate(results, key):
     for n, r in results.items():
         t = true_set(key[n])
         g = "none" if not t else ("one effect" if len(t) == 1 else "two effects")
+        if any("rupture" in e for e in t):
+            g = "rupture" if len(t) == 1 else "rupture + another"
         if key[n].get("sparse"):
             g += " (sparse)"
         groups.setdefault(g, {c: 0 for c in cols})[outcome(t, found_set(r))] += 1
@@ -116,6 +118,7 @@ def evaluate(results, key):
     for n in sorted(results):
         r, k = results[n], key[n]
         got = {p: v for e in r["effects"] for p, v in e["parameters"].items()}
+        got.update(rupture_thresholds(r))
         rows = list(k["parameters"].items()) or [("-", None)]
         for pname, true in rows:
             found = got.get(pname.split("@")[0]) if true is not None else None
@@ -124,6 +127,7 @@ def evaluate(results, key):
                   f"{'+'.join(sorted(found_set(r))) or r['verdict']:>36} {pname:>14} "
                   f"{'' if true is None else f'{true:.4g}':>8} {'' if found is None else f'{found:.4g}':>9} "
                   f"{err} {r['seconds']:5.0f}")
+    rupture_rows(results, key)
     print("\ntime per recording (s) by lattice:")
     by = {}
     for n, r in results.items():
@@ -135,6 +139,51 @@ def evaluate(results, key):
     if comp:
         print(f"  compound searches (forward/backward selection only): median {np.median(comp):.0f} s, "
               f"max {max(comp):.0f} s")
+
+
+PNAME = {"angle": "psi_break", "torque": "tau_break", "strain": "eps_break", "force": "f_break"}
+
+
+def rupture_thresholds(r):
+    """{<pname>_k: threshold} of every drop of a found rupture, in its criterion and the equivalent one."""
+    out = {}
+    for e in r["effects"]:
+        rup = e.get("rupture") or {}
+        for d in rup.get("drops", []):
+            out[f"{PNAME[rup['criterion']]}_{d['drop']}"] = d["threshold"]
+            out[f"{PNAME[d['equivalent']['criterion']]}_{d['drop']}"] = d["equivalent"]["threshold"]
+    return out
+
+
+def _place(el):
+    return ("pivot", el["node"]) if el["kind"] == "pivot" else ("link", tuple(el["segment"]))
+
+
+def rupture_rows(results, key):
+    """Rupture cases: events in the truth vs drops found, and the first broken element: named, among the
+    equally plausible ones (ambiguity stated), or missed."""
+    rows = [n for n in sorted(results) if key[n].get("events")]
+    if not rows:
+        return
+    print(f"\n{'recording':>10} {'events':>6} {'drops':>5} {'first broken (truth)':>22} {'named':>22} "
+          f"{'plausible':>9} {'place':>10}")
+    hits = 0
+    for n in rows:
+        truth = key[n]["events"][0]["elements"]
+        tp = {_place(e) for e in truth}
+        rup = next((e["rupture"] for e in results[n]["effects"] if e.get("rupture")), None)
+        if rup is None:
+            print(f"{n:>10} {len(key[n]['events']):>6} {'-':>5} {str(sorted(tp)[0]):>22} {'-':>22} {'-':>9} "
+                  f"{'no rupture':>10}")
+            continue
+        d0 = rup["drops"][0]
+        named = _place(d0["element"])
+        plaus = {_place(e) for e in d0["equally_plausible"]}
+        place = "named" if named in tp else ("ambiguous" if tp & plaus else "missed")
+        hits += place != "missed"
+        print(f"{n:>10} {len(key[n]['events']):>6} {len(rup['drops']):>5} {str(sorted(tp)[0]):>22} "
+              f"{str(named):>22} {len(plaus):>9} {place:>10}")
+    print(f"first broken element named or among the equally plausible: {hits}/{len(rows)}")
 
 
 def calibration(n_per, jobs):

@@ -140,7 +140,9 @@ def test_concealed_files_reveal_nothing():
     counts = {}
     for v in KEY.values():
         counts[v["verdict"]] = counts.get(v["verdict"], 0) + 1
-    assert all(c >= 2 for c in counts.values()) and len(counts) == 10     # nine effects, none, compound
+    assert all(c >= 2 for c in counts.values())
+    assert len({k for k in counts if "rupture" not in k}) == 10          # nine effects, none, compound
+    assert {"pivot_rupture", "fiber_rupture"} <= set(counts)               # and the rupture recordings
     pairs = {frozenset(v["effects"]) for v in KEY.values() if len(v.get("effects", [])) == 2}
     assert len(pairs) >= 8
     sparse = [v for v in KEY.values() if v.get("sparse")]

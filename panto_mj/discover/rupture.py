@@ -19,7 +19,12 @@ links on axial strain, –):
    χ² there (force, and positions when recorded) ranks it.  The best is
    taken; every candidate within ``AMBIGUOUS_DCHI2`` (6, a likelihood ratio
    of 20) of it is **equally plausible**, and the report says so (without
-   positions, symmetric elements give the same drop).  For links, every link
+   positions, symmetric elements give the same drop).  A **cascade** (several
+   elements in one drop) is followed: while the model's force at the sample
+   after the drop stays above the recorded one by more than ``K_DROP`` σ_R,
+   the next element is chosen the same way in the state left by the
+   earlier ones (its bracket: its criterion before the drop and after the
+   earlier breaks).  For links, every link
    of the best one's segment is listed too: which link along a segment broke
    changes only the bending and pivot torques at the segment's ends, which
    the fitted b, s pin too loosely to claim it (the report names the segment).
@@ -48,8 +53,10 @@ links on axial strain, –):
 from __future__ import annotations
 
 import dataclasses
+import warnings
 
 import numpy as np
+from scipy.linalg import LinAlgWarning
 
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward, ForwardError
@@ -71,6 +78,7 @@ CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the larg
 AMBIGUOUS_DCHI2 = 6.0   # candidates within this χ² of the best are equally plausible (likelihood ratio 20)
 WINDOW = 30             # samples after a drop that rank the candidates
 MAX_CANDIDATES = 16
+MAX_CASCADE = 8         # most elements named in one drop
 RUPTURE_NFEV = 4        # least-squares iterations of a fit through the rupture path (finite differences)
 PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
 JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (its parameters come from the intact samples)
@@ -145,7 +153,8 @@ class _Greedy:
         self.u_max = float(np.max(rec.u_mm))
         self.crit = _criterion(target, criterion, self.lat)
         self.crit_other = _criterion(target, other, self.lat)
-        self.elements, self.values, self.per_drop = [], [], []
+        self.elements, self.values, self.se, self.per_drop = [], [], [], []
+        self.se_rel = 0.0
 
     def model(self, theta=None):
         from ..model.effects.compose import compose
@@ -168,69 +177,97 @@ class _Greedy:
         v = crit.measure(M, M.positions(q, lam))
         return v
 
+    def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref, fixed=None):
+        """Candidates (criterion within CAND_WITHIN of the largest now) broken in turn: {element: window χ²}."""
+        c = c_now.copy()
+        c[list(exclude)] = -np.inf
+        top = float(np.max(c))
+        order = np.argsort(-c)
+        cand = [int(e) for e in order if c[e] >= (1 - CAND_WITHIN) * top][:MAX_CANDIDATES]
+        ties = [int(e) for e in order if c[e] >= top * (1 - 1e-6)]
+        cand = [fixed] if fixed is not None else list(dict.fromkeys(ties + cand))
+        chi, states = {}, {}
+        for e in cand:
+            p2, l2 = (piv + [int(self.lat.pivots[e])], links) if self.target == "pivot" else (piv, links + [e])
+            Me = break_elements(model, pivots=p2, links=l2)
+            X = extend_positions(M.positions(q, lam_a), M, Me)
+            Me, _ = anchor_free_fragments(Me, X)
+            states[e] = (Me, Me.displacements(X))
+            chi[e] = 0.0 if len(cand) == 1 else _window_chi2(Me, states[e][1], lam_a, self.rec, idx, self.u_max, ref)
+        return chi, states, len(cand)
+
     def step(self, k, d):
         rec, u_max = self.rec, self.u_max
         lam_b, lam_a = d.u_before_mm / u_max, d.u_after_mm / u_max
         model = self.model()
         M, qb, qa, path = self.states(model, lam_b, lam_a)
         cb = self.values_at(M, qb, lam_b, self.crit)
-        ca = self.values_at(M, qa, lam_a, self.crit)
-        done = list(self.elements)
-        ca_m = ca.copy()
-        ca_m[done] = -np.inf
-        top = float(np.max(ca_m))
-        order = np.argsort(-ca_m)
-        cand = [int(e) for e in order if ca_m[e] >= (1 - CAND_WITHIN) * top][:MAX_CANDIDATES]
-        ties = [int(e) for e in order if ca_m[e] >= top * (1 - 1e-6)]
-        cand = list(dict.fromkeys(ties + cand))
-        if self.chosen is not None:                    # re-bracketing: the element is known
-            cand = [self.chosen[k]]
+        ob = self.values_at(M, qb, lam_b, self.crit_other)
         nxt = self.drops[k + 1].before if k + 1 < len(self.drops) else len(rec.u_mm) - 1
         idx = np.arange(d.after, min(nxt, d.after + WINDOW - 1) + 1)
         piv, links = broken_at(path, lam_b, self.lat)
         nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
         ref = (d.before, *_observed(M, qb, lam_b, nodes))
-        chi = {}
-        for e in (cand if len(cand) > 1 else []):
-            p2, l2 = (piv + [int(self.lat.pivots[e])], links) if self.target == "pivot" else (piv, links + [e])
-            Me = break_elements(model, pivots=p2, links=l2)
-            X = extend_positions(M.positions(qa, lam_a), M, Me)
-            Me, _ = anchor_free_fragments(Me, X)
-            chi[e] = _window_chi2(Me, Me.displacements(X), lam_a, rec, idx, u_max, ref)
-        if not chi:
-            chi = {cand[0]: 0.0}
-        best = min(chi, key=chi.get)
-        plaus = [e for e in chi if chi[e] - chi[best] <= AMBIGUOUS_DCHI2]
-        if self.target == "link":                      # the place along a segment is not claimed (see above)
-            seg = self.lat.link_segment
-            plaus += [e for e in chi if seg[e] == seg[best] and e not in plaus]
-        plaus = sorted(plaus, key=lambda e: chi[e])
-        lo, hi = float(cb[best]), float(ca[best])
-        thr = 0.5 * (lo + hi)
-        se_b = abs(hi - lo) / np.sqrt(12.0)
-        se_p = self.propagated(best, lam_b, lam_a, thr, lo, hi) if k == 0 else self.per_drop[0]["se_params_rel"] * thr
-        se = float(np.hypot(se_b, se_p))
-        ob = self.values_at(M, qb, lam_b, self.crit_other)[best]
-        oa = self.values_at(M, qa, lam_a, self.crit_other)[best]
-        self.elements.append(best)
-        self.values.append(thr)
-        desc = self.crit.describe_element(self.lat, best)
+        fixed = self.chosen[k] if self.chosen is not None else None
+        els, first = [], None
+        while True:                                    # the drop's elements: a cascade while R stays too high
+            ca = self.values_at(M, qa, lam_a, self.crit)
+            oa = self.values_at(M, qa, lam_a, self.crit_other)
+            pick = None if fixed is None else fixed[len(els)]
+            chi, states, ncand = self._rank(model, M, qa, lam_a, ca, self.elements + [x["index"] for x in els],
+                                            piv, links, idx, ref, pick)
+            best = min(chi, key=chi.get)
+            if first is None:
+                plaus = [e for e in chi if chi[e] - chi[best] <= AMBIGUOUS_DCHI2]
+                if self.target == "link":              # the place along a segment is not claimed (see above)
+                    seg = self.lat.link_segment
+                    plaus += [e for e in chi if seg[e] == seg[best] and e not in plaus]
+                first = {"plaus": sorted(plaus, key=lambda e: chi[e]), "ncand": ncand,
+                         "dchi": {str(self._where(e)): float(chi[e] - chi[best])
+                                  for e in sorted(chi, key=chi.get)[:6]}}
+            lo, hi = float(cb[best]), float(ca[best])
+            thr = 0.5 * (lo + hi)
+            se_b = abs(hi - lo) / np.sqrt(12.0)
+            if k == 0 and not els:
+                se_p = self.propagated(best, lam_b, lam_a)
+                self.se_rel = se_p / thr if thr else 0.0
+            else:
+                se_p = self.se_rel * thr
+            els.append({"index": int(best), "element": self.crit.describe_element(self.lat, best), "threshold": thr,
+                        "stderr": float(np.hypot(se_b, se_p)), "bracket": [lo, hi], "se_bracket": se_b,
+                        "se_params": se_p, "equivalent": {"criterion": self.other, "threshold": 0.5 * (ob[best] + oa[best]),
+                                                          "bracket": [float(ob[best]), float(oa[best])]}})
+            M, q0 = states[best]
+            if self.target == "pivot":
+                piv = piv + [int(self.lat.pivots[best])]
+            else:
+                links = links + [best]
+            r = equilibrium(M, q0, lam_a, NewtonOptions())
+            qa = r.u
+            excess = (M.evaluate(qa, lam_a, hessian=False).R - rec.R_N[d.after]) / rec.sigma["R_N"]
+            more = (len(els) < len(fixed)) if fixed is not None else (excess > K_DROP and len(els) < MAX_CASCADE)
+            if not more:
+                break
+        for x in els:
+            self.elements.append(x["index"])
+            self.values.append(x["threshold"])
+            self.se.append(x["stderr"])
+        e0 = els[0]
         self.per_drop.append({
             "drop": k + 1, "u_before_mm": d.u_before_mm, "u_after_mm": d.u_after_mm, "R_before_N": d.R_before_N,
             "R_after_N": d.R_after_N, "size_N": d.size_N, "z": d.z,
-            "element": desc, "threshold": thr, "stderr": se, "bracket": [lo, hi], "se_bracket": se_b,
-            "se_params": se_p, "se_params_rel": se_p / thr if thr else 0.0,
-            "equivalent": {"criterion": self.other, "threshold": 0.5 * (ob + oa), "bracket": [float(ob), float(oa)]},
-            "candidates": len(cand), "window_samples": int(len(idx)),
-            "equally_plausible": [self.crit.describe_element(self.lat, e) for e in plaus],
-            "delta_chi2": {str(self._where(e)): float(chi[e] - chi[best]) for e in sorted(chi, key=chi.get)[:6]},
+            **{key: e0[key] for key in ("element", "threshold", "stderr", "bracket", "se_bracket", "se_params",
+                                        "equivalent")},
+            "elements": els, "candidates": first["ncand"], "window_samples": int(len(idx)),
+            "equally_plausible": [self.crit.describe_element(self.lat, e) for e in first["plaus"]],
+            "delta_chi2": first["dchi"],
         })
 
     def _where(self, e):
         d = self.crit.describe_element(self.lat, e)
         return d["node"] if d["kind"] == "pivot" else f"{d['segment'][0]}-{d['segment'][1]}#{d['link_in_segment']}"
 
-    def propagated(self, e, lam_b, lam_a, thr, lo, hi):
+    def propagated(self, e, lam_b, lam_a):
         """First-order standard error of the criterion of element e at the drop from cov(a, b, s)."""
         if self.cov is None:
             return 0.0
@@ -289,7 +326,7 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
             g.step(k, d)
             say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
                 f"{g._where(g.elements[-1])} ({len(g.per_drop[-1]['equally_plausible'])} equally plausible)")
-        info = {"drops": g.per_drop, "criterion": crit, "k_drop": K_DROP, "positions": rec.xy is not None,
+        info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP, "positions": rec.xy is not None,
                 "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd + 1,
                 "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1)}
         eff = FoundRupture(target, crit, g.elements, g.values, info)
@@ -333,8 +370,8 @@ def _fit_through(recs, effects, start, max_nfev, fixed=None):
     for e in comp:
         inner = getattr(e, "inner", e)
         if isinstance(inner, FoundRupture):
-            for p, q, dd in zip(inner.params, e.params, inner.info.get("drops", [])):
-                se[q.name] = dd["stderr"]
+            for p, q, v in zip(inner.params, e.params, inner.info.get("stderr_per_element", [])):
+                se[q.name] = v
     res.names = list(res.names) + list(thr)
     res.stderr = {**res.stderr, **se}
     res.units = {**res.units, **{p.name: p.unit for p in spec.params}}
@@ -358,7 +395,8 @@ def rupture_candidates(recs, progress=None):
     for target, crit, _ in TARGETS:
         name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
         try:
-            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
                 out = estimate_rupture(rec, target, crit, progress)
             pool.append({"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"]})
         except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
@@ -386,24 +424,25 @@ def rupture_task_fit(task) -> dict:
         if not isinstance(start, dict):
             raise ValueError("a rupture fit needs starting values (the thresholds come from the drops)")
         drops = detect_drops(rec, rec.sigma["R_N"])
-        if len(drops) != len(r.elements):
-            raise ValueError(f"{len(drops)} drops but {len(r.elements)} broken elements")
+        if len(drops) != len(r.info.get("drops", [])):
+            raise ValueError(f"{len(drops)} drops but {len(r.info.get('drops', []))} estimated")
         pre = _truncate(rec, drops[0].before + 1)
         comp = compose(others)
         spec = ModelSpec(rec.lattice, u_max=float(np.max(np.abs(pre.u_mm))), effects=comp, fixed=dict(task.fixed))
         names = {p.name for p in spec.free_params}
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", LinAlgWarning)
             intact = fit([pre], spec, start={k: v for k, v in start.items() if k in names},
                          max_nfev=task.max_nfev, forward=_Coarse)
             theta = {k: v for k, v in intact.params.items()}
             other = {"angle": "torque", "torque": "angle", "strain": "force", "force": "strain"}[r.criterion]
             g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others,
-                        chosen=list(r.elements))
+                        chosen=[[x["index"] for x in dd["elements"]] for dd in r.info["drops"]])
             for k, d in enumerate(drops):
                 g.step(k, d)
             for old, new in zip(r.info.get("drops", []), g.per_drop):
                 new["equally_plausible"], new["delta_chi2"] = old["equally_plausible"], old["delta_chi2"]
-            info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta)}
+            info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta), "stderr_per_element": g.se}
             eff = FoundRupture(r.target, r.criterion, g.elements, g.values, info)
             res = _fit_through(task.recs, others + [eff], theta, JOINT_RUPTURE_NFEV, task.fixed)
         res.log = []
@@ -417,64 +456,4 @@ def has_rupture(effects) -> bool:
     return any(is_rupture(e) for e in effects)
 
 
-def rupture_report(entry, effect) -> dict:
-    """The report fields of a found rupture (added to its effect entry)."""
-    info = effect.info
-    drops = info.get("drops", [])
-    amb = [d for d in drops if len(d["equally_plausible"]) > 1]
-    return {"criterion": info.get("criterion"), "drops": drops,
-            "criterion_note": (f"with the linear laws of Eqs. 2–3 the {info.get('criterion')} criterion and "
-                               f"its equivalent ({drops[0]['equivalent']['criterion']}) predict the same breaks; "
-                               f"each drop lists the equivalent threshold") if drops else "",
-            "ambiguous": bool(amb),
-            "ambiguity_note": ("; ".join(
-                f"drop {d['drop']}: {len(d['equally_plausible'])} elements are equally plausible "
-                f"({', '.join(_elem(x) for x in d['equally_plausible'][:8])}"
-                f"{', …' if len(d['equally_plausible']) > 8 else ''}) — "
-                + ("the drop sizes cannot tell them apart (no positions)" if not info.get("positions")
-                   else "positions do not tell them apart") for d in amb) or "each drop names one element"),
-            "lower_bound_unbroken": info.get("lower_bound_unbroken")}
-
-
-def _elem(d):
-    return f"pivot {d['node']}" if d["kind"] == "pivot" else \
-        f"link {d['link_in_segment']} of segment {d['segment'][0]}-{d['segment'][1]}"
-
-
-__all__ += ["has_rupture", "rupture_report"]
-
-
-def attach_rupture(report, improved, lattice) -> None:
-    """Add the ``rupture`` block (drops, elements, thresholds ± SE, ambiguity) to every selected rupture
-    effect of a diagnosis report, its broken elements as ``where``, and one sentence per rupture to the
-    explanation."""
-    if improved is None:
-        return
-    found = {}
-    for e in improved.spec.effects:
-        inner = getattr(e, "inner", e)
-        if isinstance(inner, FoundRupture):
-            found[inner.name] = inner
-    lines = []
-    for ent in report.get("effects", []):
-        eff = found.get(ent["name"])
-        if eff is None:
-            continue
-        ent["rupture"] = rupture_report(ent, eff)
-        ent["where"] = eff.where(lattice)
-        drops = eff.info.get("drops", [])
-        unit = eff.unit
-        parts = []
-        for d in drops[:3]:
-            eq = d["equivalent"]
-            parts.append(f"drop {d['drop']} at u = {d['u_after_mm']:.3g} mm ({d['size_N']:.3g} N): {_elem(d['element'])}"
-                         f" at {eff.criterion} {d['threshold']:.4g} ± {d['stderr']:.2g} {unit}"
-                         f" (≡ {eq['criterion']} {eq['threshold']:.4g})")
-        more = f"; {len(drops) - 3} more drops in the report" if len(drops) > 3 else ""
-        lines.append(f"Rupture ({eff.name}, {len(drops)} force drop{'s' if len(drops) != 1 else ''}): "
-                     + "; ".join(parts) + more + ". " + ent["rupture"]["ambiguity_note"].capitalize() + ".")
-    if lines:
-        report["explanation"] = (report.get("explanation", "") + " " + " ".join(lines)).strip()
-
-
-__all__ += ["attach_rupture"]
+__all__ += ["has_rupture"]

@@ -10,7 +10,10 @@ defect into that global value.
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
+from scipy.linalg import LinAlgWarning
 
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward
@@ -88,7 +91,8 @@ class Task:
             return rupture_task_fit(self)
         # a trial step far from equilibrium can overflow before the solver reports the failure, which the
         # fit handles (it steps back); the warnings of such failed solves are not the user's business
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", LinAlgWarning)     # a singular trial tangent: the solve fails
             return self._fit()
 
     def _fit(self):
