@@ -5,25 +5,27 @@ force samples j < i (NaN samples skipped) form a **drop** when
 
 * the grip did not go back: s·(u_i − u_j) ≥ 0 with s = sign(u_i) (s = +1 in
   tension; a hold counts, an unloading step does not), and
-* the force fell against the loading direction by more than ``K_DROP``
-  noise widths of a difference of two samples:  s·(R_i − R_j) < −K_DROP·√2·σ_R.
+* the force fell against the loading direction, below the rise the recent
+  trend predicts, by more than ``K_DROP`` noise widths of a difference of
+  two samples:  z = −[s·(R_i − R_j) − rise]/(√2·σ_R) > K_DROP, with rise =
+  max(0, median dR/du of the up to ``TREND`` = 8 previous strictly loading
+  pairs)·s·(u_i − u_j) (0 in a hold; the trend restarts after a reversal).
 
 An elastic sheet in displacement control stiffens as it is pulled, so its
 force never falls while |u| grows; smooth force decreases come from
 unloading (excluded by the first condition) or from relaxation in holds,
 which is gradual.  For Gaussian noise alone a pair is flagged with
-probability Φ(−K_DROP) = 6·10⁻¹⁶ (K_DROP = 8), i.e. never on recordings of a
-few hundred samples even when σ_R is under-estimated by a factor 2
-(Φ(−4) = 3·10⁻⁵ per pair).  Calibration (``benchmarks/rupture_drops.py``):
-on the 35 shipped concealed recordings without rupture (every effect of the
-library, holds, cycles, compression, sparse digitised curves; σ_R given or
-estimated), the most negative loading-or-holding pair statistic
-s·ΔR/(√2·σ_R) is −3.5 (the onset of relaxation in the holds of the pivot
-viscosity cases); none reaches −K_DROP: 0/35 recordings with a false drop
-(exact upper 95 % bound 8 %).  The rule was set before the rupture
-recordings were made; their drops are 27–80 noise widths on the specimen.  A drop smaller than K_DROP·√2·σ_R (plus the rise the slope would have
-given) is not seen: such a break is reported as unexplained misfit, not as
-rupture.
+probability Φ(−K_DROP) = 1·10⁻⁹ (K_DROP = 6).  Calibration
+(``benchmarks/rupture_drops.py``): on the 36 shipped concealed recordings
+without rupture (every effect of the library, holds, cycles, compression,
+sparse digitised curves, one with coarse unloading steps; σ_R given or
+estimated) the largest z is 4.3 (a defect with friction at a reversal; the
+viscous holds reach 3.5): 0/36 recordings with a false drop (exact upper 95 %
+bound 8 %).  The trend term and K_DROP = 6 (first 8, without the trend)
+were set after looking at the 20×3 rupture recording rec_40, whose pivot
+breaks drop 4–7 noise widths: that choice is not independent of it, only
+the no-rupture rate is.  A drop below K_DROP widths is not seen: such a break
+is left to the other candidates (a misfit, not a rupture).
 """
 from __future__ import annotations
 
@@ -33,7 +35,8 @@ import numpy as np
 
 __all__ = ["Drop", "detect_drops", "drop_statistics", "K_DROP"]
 
-K_DROP = 8.0            # noise widths (of a two-sample difference) a drop must exceed
+K_DROP = 6.0            # noise widths (of a two-sample difference) a drop must exceed
+TREND = 8               # previous loading pairs whose median slope gives the expected rise
 
 
 @dataclass(frozen=True)
@@ -61,13 +64,30 @@ def _pairs(rec):
     return idx[:-1], idx[1:]
 
 
-def drop_statistics(rec, sigma_R: float) -> np.ndarray:
-    """s·(R_i − R_j)/(√2 σ_R) of every loading or holding pair of consecutive finite samples (–)."""
+def _statistics(rec, sigma_R):
+    """(j, i, z) of every loading or holding pair: z = −[s·(R_i − R_j) − rise]/(√2 σ_R), where rise ≥ 0 is
+    the median slope dR/du of the up to ``TREND`` previous strictly loading pairs times u_i − u_j."""
     u, R = np.asarray(rec.u_mm, float), np.asarray(rec.R_N, float)
     j, i = _pairs(rec)
-    s = np.sign(u[i])
-    ok = (s != 0) & (s * (u[i] - u[j]) >= 0)
-    return (s * (R[i] - R[j]) / (np.sqrt(2.0) * sigma_R))[ok]
+    out, slopes = [], []
+    for a, b in zip(j, i):
+        s = np.sign(u[b])
+        du = s * (u[b] - u[a])
+        if s == 0 or du < 0:
+            slopes.clear()                                   # a reversal: the trend starts again
+            continue
+        rise = max(float(np.median(slopes)), 0.0) * du if slopes and du > 0 else 0.0
+        z = -(s * (R[b] - R[a]) - rise) / (np.sqrt(2.0) * sigma_R)
+        out.append((int(a), int(b), float(z)))
+        if du > 0:
+            slopes.append(s * (R[b] - R[a]) / du)
+            del slopes[:-TREND]
+    return out
+
+
+def drop_statistics(rec, sigma_R: float) -> np.ndarray:
+    """−z of every loading or holding pair of consecutive finite samples (–; a drop has −z < −K_DROP)."""
+    return -np.array([z for _, _, z in _statistics(rec, sigma_R)])
 
 
 def detect_drops(rec, sigma_R: float, k: float = K_DROP) -> list:
@@ -85,14 +105,10 @@ def detect_drops(rec, sigma_R: float, k: float = K_DROP) -> list:
     if not (np.isfinite(sigma_R) and sigma_R > 0):
         raise ValueError(f"sigma_R = {sigma_R!r}: the force noise must be a finite value > 0 N")
     u, R = np.asarray(rec.u_mm, float), np.asarray(rec.R_N, float)
-    j, i = _pairs(rec)
     out = []
-    for a, b in zip(j, i):
-        s = np.sign(u[b])
-        if s == 0 or s * (u[b] - u[a]) < 0:
-            continue
-        z = -s * (R[b] - R[a]) / (np.sqrt(2.0) * sigma_R)
+    for a, b, z in _statistics(rec, sigma_R):
         if z > k:
-            out.append(Drop(int(a), int(b), float(u[a]), float(u[b]), float(R[a]), float(R[b]),
-                            float(-s * (R[b] - R[a])), float(z)))
+            s = np.sign(u[b])
+            out.append(Drop(a, b, float(u[a]), float(u[b]), float(R[a]), float(R[b]),
+                            float(-s * (R[b] - R[a])), z))
     return out
