@@ -8,7 +8,8 @@ force, thresholds drawn from a Weibull law (each sheet breaks at its weakest
 elements), on the specimen, 12×2 and 20×3, with and without positions,
 monotonic and loading–unloading–reloading protocols, one case with a weak
 pivot as well, and a ``none`` case whose force falls a long way, smoothly,
-on coarse unloading steps (softening by unloading, not rupture).
+on coarse unloading steps (softening by unloading, not rupture).  A test
+stops three samples after the sheet separates (no load left).
 
 Noise, dropped samples and metadata follow make_concealed.py (names and
 metadata reveal nothing).  Truths are not made the way the diagnosis fits
@@ -142,6 +143,12 @@ def make_all(outdir, key_path=None, seed=3607):
         crit, effects, theta, latname, u, with_xy, with_sigma = CASES[ci]
         lat = LAT[latname]()
         pred, events = _truth(crit, effects, {**BASE, **theta}, lat, u)
+        loaded = np.flatnonzero(np.abs(pred.R) > 1e-6)
+        if crit is not None and len(loaded) and loaded[-1] + 4 < len(u):
+            # the sheet separated: the machine stops three samples later (a separated sheet's pieces hang
+            # in soft modes that neither solver pins, so later positions would say nothing)
+            n = loaded[-1] + 4
+            u, pred = u[:n], type(pred)(pred.R[:n], pred.xy[:n])
         r = np.random.default_rng(seed + 17 * (slot + 1))
         R = pred.R + 0.002 * r.standard_normal(len(u))
         xy = None
