@@ -166,3 +166,30 @@ def test_diagnose_names_fiber_rupture_where_and_threshold():
               "equally_plausible"):
         assert k in rup["drops"][0]
     assert "Rupture (fiber_rupture" in rep["explanation"]
+
+
+@pytest.mark.slow
+def test_rupture_with_a_weak_pivot_places_the_pivot_on_the_intact_samples():
+    from panto_mj.discover.search import Task
+    from panto_mj.discover.selection import evidence
+    from panto_mj.model.effects import LocalDefect
+    from panto_mj.model.effects.compose import compose
+    lat = paper_specimen()
+    u = np.linspace(0, 13, 200)
+    truth = FiberRupture("strain", 0.009, distribution="weibull", seed=4)
+    spec = ModelSpec(lat, u_max=13.0, effects=compose([LocalDefect(pivot=7)]) + [truth])
+    f = RuptureForward(make_recording(lat, u, np.zeros_like(u)), spec, max_points=10 ** 6, tol_mm=1e-6)
+    p = f.predict({**BASE, "defect_factor": 0.2, "eps_break": 0.009})
+    r = np.random.default_rng(8)
+    rec = make_recording(lat, u, p.R + 0.002 * r.standard_normal(len(u)),
+                         xy=p.xy + 0.05 * r.standard_normal(p.xy.shape), sigma={"R_N": 0.002, "xy_mm": 0.05})
+    alone = estimate_rupture(rec, "link")
+    eff, res = alone["effect"], alone["res"]
+    st = {**{k: res.params[k] for k in ("a", "b", "s")}, "defect_factor": 0.5,
+          **{q.name: v for q, v in zip(eff.params, eff.values)}}
+    out = Task("joint", [eff, LocalDefect(pivot=4)], [rec], st, max_nfev=25)()   # proposed at the wrong pivot
+    joint = out["res"]
+    assert "local_defect@pivot7" in [e.label() for e in joint.spec.effects]
+    assert joint.params["defect_factor"] == pytest.approx(0.2, abs=0.03)
+    assert evidence(res, joint)["D"] < -100
+    assert joint.chi2 / joint.dof < 1.3

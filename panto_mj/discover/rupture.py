@@ -81,7 +81,7 @@ MAX_CANDIDATES = 16
 MAX_CASCADE = 8         # most elements named in one drop
 RUPTURE_NFEV = 4        # least-squares iterations of a fit through the rupture path (finite differences)
 PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
-JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (its parameters come from the intact samples)
+JOINT_RUPTURE_NFEV = 4  # the same in a joint refit with another effect (its parameters come from the intact samples)
 TARGETS = (("pivot", "angle", "torque"), ("link", "strain", "force"))
 _FWD_TOL_MM = 1e-2      # event location tolerance of the forward model, mm (samples are ≥ 0.05 mm apart)
 
@@ -356,6 +356,40 @@ def _intact_fit(pre, keep=4):
     return best
 
 
+def _intact_with(pre, others, start, fixed, max_nfev):
+    """(effects, FitResult) of the other effects fitted on the samples before the first drop.
+
+    A local defect is placed there too: every place of its kind (pivot or segment) is fitted briefly
+    and the best kept, since the screening that proposed it saw the drops, not the intact sheet."""
+    from ..model.effects import LocalDefect, all_locations
+    from ..model.effects.compose import compose
+    lat = pre.lattice
+    umax = float(np.max(np.abs(pre.u_mm)))
+
+    def one(effs, nfev):
+        spec = ModelSpec(lat, u_max=umax, effects=compose(effs), fixed=dict(fixed))
+        names = {p.name for p in spec.free_params}
+        st = {k: v for k, v in start.items() if k in names}
+        return fit([pre], spec, start=st, max_nfev=nfev, forward=_Coarse)
+
+    defects = [e for e in others if isinstance(e, LocalDefect)]
+    if len(defects) == 1:
+        d0 = defects[0]
+        rest = [e for e in others if e is not d0]
+        places = [d for d in all_locations(lat) if (d.pivot is None) == (d0.pivot is None)]
+        best = None
+        for d in places:
+            try:
+                r = one(rest + [d], 8)
+            except SOLVE_ERRORS:
+                continue
+            if best is None or r.chi2 < best[1].chi2:
+                best = (d, r)
+        if best is not None:
+            others = rest + [best[0]]
+    return others, one(others, max_nfev)
+
+
 def _fit_through(recs, effects, start, max_nfev, fixed=None):
     """Fit of every free parameter but the thresholds through the rupture path; thresholds added to
     ``names`` (they count in the evidence penalty) with their standard errors from the estimation."""
@@ -408,9 +442,10 @@ def rupture_task_fit(task) -> dict:
     """A :class:`panto_mj.discover.search.Task` whose effects include a found rupture (a joint refit).
 
     The other effects' parameters and a, b, s are fitted on the samples before the first drop (the
-    intact sheet, fast sensitivities); the thresholds of the same elements are re-bracketed on that
-    model (the other effect changes the criterion at the drops); the whole curve is then evaluated
-    through the rupture path with ``JOINT_RUPTURE_NFEV`` least-squares iterations.
+    intact sheet, fast sensitivities; a local defect is placed there, :func:`_intact_with`); the drops
+    are estimated again on that model (elements and thresholds: the other effect changes which break
+    explains a drop and the criterion at it); the whole curve is then fitted through the rupture path
+    with ``JOINT_RUPTURE_NFEV`` least-squares iterations, the thresholds held.
     """
     from ..model.effects.compose import compose
     out = {"label": task.label, "names": [e.name for e in task.effects], "effects": task.effects}
@@ -427,21 +462,15 @@ def rupture_task_fit(task) -> dict:
         if len(drops) != len(r.info.get("drops", [])):
             raise ValueError(f"{len(drops)} drops but {len(r.info.get('drops', []))} estimated")
         pre = _truncate(rec, drops[0].before + 1)
-        comp = compose(others)
-        spec = ModelSpec(rec.lattice, u_max=float(np.max(np.abs(pre.u_mm))), effects=comp, fixed=dict(task.fixed))
-        names = {p.name for p in spec.free_params}
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore", LinAlgWarning)
-            intact = fit([pre], spec, start={k: v for k, v in start.items() if k in names},
-                         max_nfev=task.max_nfev, forward=_Coarse)
+            others, intact = _intact_with(pre, others, start, task.fixed, task.max_nfev)
             theta = {k: v for k, v in intact.params.items()}
             other = {"angle": "torque", "torque": "angle", "strain": "force", "force": "strain"}[r.criterion]
-            g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others,
-                        chosen=[[x["index"] for x in dd["elements"]] for dd in r.info["drops"]])
+            # the elements are chosen again: the other effect changes which break explains each drop best
+            g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others)
             for k, d in enumerate(drops):
                 g.step(k, d)
-            for old, new in zip(r.info.get("drops", []), g.per_drop):
-                new["equally_plausible"], new["delta_chi2"] = old["equally_plausible"], old["delta_chi2"]
             info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta), "stderr_per_element": g.se}
             eff = FoundRupture(r.target, r.criterion, g.elements, g.values, info)
             res = _fit_through(task.recs, others + [eff], theta, JOINT_RUPTURE_NFEV, task.fixed)

@@ -32,6 +32,23 @@ def rupture_report(entry, effect) -> dict:
                    else "positions do not tell them apart") for d in amb) or "each drop names one element")}
 
 
+def _placed(report, improved, lattice):
+    """A defect whose place a joint rupture fit moved (it is placed on the intact samples): the entry
+    takes the label, place and parameters of the effect in the final model."""
+    final = [getattr(e, "inner", e) for e in improved.spec.effects]
+    labels = {e.label() for e in final}
+    for ent in report.get("effects", []):
+        if ent["label"] in labels:
+            continue
+        same = [e for e in final if e.name == ent["name"] and not any(x["label"] == e.label()
+                                                                       for x in report["effects"])]
+        if len(same) == 1:
+            e = same[0]
+            report["explanation"] = report.get("explanation", "").replace(ent["label"], e.label())
+            ent.update(label=e.label(), doc=e.doc, where=e.where(lattice))
+            ent["moved_by_rupture_fit"] = True
+
+
 def _sentence(t):
     return t[:1].upper() + t[1:]
 
@@ -53,6 +70,7 @@ def attach_rupture(report, improved, lattice) -> None:
         if isinstance(inner, FoundRupture):
             found[inner.name] = inner
     lines = []
+    _placed(report, improved, lattice)
     for ent in report.get("effects", []):
         eff = found.get(ent["name"])
         if eff is None:
