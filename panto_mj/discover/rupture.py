@@ -69,6 +69,7 @@ from ..solve.relax import equilibrium
 from ..solve.rupture_path import RuptureOptions, solve_rupture_path
 from ..solve.solvers import NewtonOptions, Status
 from .drops import K_DROP, detect_drops
+from .selection import D_CRIT, evidence
 from .rupture_effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
 
 __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
@@ -442,7 +443,9 @@ def rupture_task_fit(task) -> dict:
     """A :class:`panto_mj.discover.search.Task` whose effects include a found rupture (a joint refit).
 
     The other effects' parameters and a, b, s are fitted on the samples before the first drop (the
-    intact sheet, fast sensitivities; a local defect is placed there, :func:`_intact_with`); the drops
+    intact sheet, fast sensitivities; a local defect is placed there, :func:`_intact_with`); unless that
+    is decisive there against the plain intact fit (ΔBIC < −D_CRIT, the selection's own threshold), the
+    trial stops with that reason (the whole-curve refit costs minutes on 12×2); otherwise the drops
     are estimated again on that model (elements and thresholds: the other effect changes which break
     explains a drop and the criterion at it); the whole curve is then fitted through the rupture path
     with ``JOINT_RUPTURE_NFEV`` least-squares iterations, the thresholds held.
@@ -465,6 +468,13 @@ def rupture_task_fit(task) -> dict:
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore", LinAlgWarning)
             others, intact = _intact_with(pre, others, start, task.fixed, task.max_nfev)
+            plain = fit([pre], ModelSpec(rec.lattice, u_max=float(np.max(np.abs(pre.u_mm))), fixed=dict(task.fixed)),
+                        start={k: v for k, v in r.info.get("intact_fit", start).items() if k not in task.fixed},
+                        max_nfev=8, forward=_Coarse)
+            d_pre = evidence(plain, intact)["D"]
+            if d_pre >= -D_CRIT:                       # nothing to add on the intact sheet: no costly refit
+                raise ValueError(f"{', '.join(e.label() for e in others)} is not decisive on the "
+                                 f"{len(pre.u_mm)} samples before the first drop (ΔBIC {d_pre:.1f})")
             theta = {k: v for k, v in intact.params.items()}
             other = {"angle": "torque", "torque": "angle", "strain": "force", "force": "strain"}[r.criterion]
             # the elements are chosen again: the other effect changes which break explains each drop best
