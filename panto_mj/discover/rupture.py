@@ -61,13 +61,13 @@ from scipy.linalg import LinAlgWarning
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward, ForwardError
 from ..identify.starts import grid_starts, search as grid_search
-from ..identify.rupture_forward import RuptureForward, broken_at, state_at
+from ..identify.rupture_forward import OPTS, RuptureForward, broken_at, state_at
 from ..model.params import ModelSpec
 from ..model.rupture import anchor_free_fragments, break_elements, extend_positions
 from ..model.rupture.criteria import BoundCriterion
 from ..solve.relax import equilibrium
 from ..solve.rupture_path import RuptureOptions, solve_rupture_path
-from ..solve.solvers import NewtonOptions, Status
+from ..solve.solvers import Status
 from .drops import K_DROP, detect_drops
 from .selection import D_CRIT, evidence
 from .rupture_effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
@@ -124,7 +124,7 @@ def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
     sx = rec.sigma.get("xy_mm")
     nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
     b, Rb, Xb = ref
-    chi, opts = 0.0, NewtonOptions()
+    chi, opts = 0.0, OPTS
     r = equilibrium(M, q, lam0, opts)
     q = r.u
     for i in idx:
@@ -167,11 +167,11 @@ class _Greedy:
     def states(self, model, lam_b, lam_a):
         """(M, q at λ_b, q at λ_a, X_b, X_a): the model as broken so far, before and after the drop's samples."""
         grid = np.unique(np.concatenate([np.linspace(0.0, lam_b, 25), [lam_b]]))
-        path = solve_rupture_path(model, lams=grid, options=RuptureOptions(tol_mm=_FWD_TOL_MM))
+        path = solve_rupture_path(model, lams=grid, options=RuptureOptions(tol_mm=_FWD_TOL_MM), opts=OPTS)
         if path.status is not Status.CONVERGED or path.lam[-1] < lam_b - 1e-12:
             raise ForwardError(f"the sheet separated before u = {lam_b * self.u_max:.4g} mm ({path.message})")
         M, qb = state_at(model, path, lam_b)
-        r = equilibrium(M, qb, lam_a, NewtonOptions())
+        r = equilibrium(M, qb, lam_a, OPTS)
         return M, qb, r.u, path
 
     def values_at(self, M, q, lam, crit):
@@ -243,7 +243,7 @@ class _Greedy:
                 piv = piv + [int(self.lat.pivots[best])]
             else:
                 links = links + [best]
-            r = equilibrium(M, q0, lam_a, NewtonOptions())
+            r = equilibrium(M, q0, lam_a, OPTS)
             qa = r.u
             excess = (M.evaluate(qa, lam_a, hessian=False).R - rec.R_N[d.after]) / rec.sigma["R_N"]
             more = (len(els) < len(fixed)) if fixed is not None else (excess > K_DROP and len(els) < MAX_CASCADE)
@@ -280,7 +280,7 @@ class _Greedy:
             for sgn in (1, -1):
                 th = {**self.theta, nm: self.theta[nm] + sgn * h}
                 M, qb, qa, _ = self.states(self.model(th), lam_b, lam_a)
-                r = equilibrium(M, qb, lam_m, NewtonOptions())
+                r = equilibrium(M, qb, lam_m, OPTS)
                 vals.append(self.values_at(M, r.u, lam_m, self.crit)[e])
             g[j] = (vals[0] - vals[1]) / (2 * h)
         return float(np.sqrt(max(g @ self.cov @ g, 0.0)))

@@ -31,7 +31,11 @@ from ..solve.rupture_path import RuptureOptions, solve_rupture_path
 from ..solve.solvers import NewtonOptions, Status
 from .forward import Forward, ForwardError
 
-__all__ = ["RuptureForward", "envelope", "on_path", "state_at", "broken_at"]
+__all__ = ["RuptureForward", "envelope", "on_path", "state_at", "broken_at", "OPTS"]
+
+# equilibrium to 1e-8 N: far below any recording's noise, and above the round-off at which energy
+# descent on a broken 12×2 sheet can stall (|s| = 3e-10 N against the default 1e-10 N)
+OPTS = NewtonOptions(ftol=1e-8)
 
 
 def envelope(u) -> np.ndarray:
@@ -83,7 +87,7 @@ def state_at(model, path, lam):
     M = break_elements(model, pivots=piv, links=links) if (piv or links) else model
     X = X[: len(M.X0)]
     M, _ = anchor_free_fragments(M, X)
-    r = equilibrium(M, M.displacements(X), lam, NewtonOptions())
+    r = equilibrium(M, M.displacements(X), lam, OPTS)
     return M, r.u
 
 
@@ -132,7 +136,7 @@ class RuptureForward(Forward):
         if not bound_criteria(model):
             raise ForwardError("RuptureForward needs a rupture criterion among the spec's effects")
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            path = solve_rupture_path(model, lams=self.lams, options=self.ropts)
+            path = solve_rupture_path(model, lams=self.lams, options=self.ropts, opts=OPTS)
         if path.status is not Status.CONVERGED:
             raise ForwardError(f"rupture path failed: {path.message}")
         self.last_path = path
@@ -159,7 +163,7 @@ class RuptureForward(Forward):
     def _below(self, model, path, lam_top, idx, lam_s, R, xy):
         """Samples idx below the envelope at lam_top: the broken model followed down from the path."""
         M, q = state_at(model, path, lam_top)
-        opts = NewtonOptions()
+        opts = OPTS
         for i in idx:
             r = equilibrium(M, q, float(lam_s[i]), opts)
             if r.status is not Status.CONVERGED:
