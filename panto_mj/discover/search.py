@@ -10,7 +10,10 @@ defect into that global value.
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
+from scipy.linalg import LinAlgWarning
 
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward
@@ -20,6 +23,7 @@ from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance,
 from ..model.effects.compose import compose
 from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
+from .rupture_effect import is_rupture
 
 __all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned"]
 
@@ -115,9 +119,13 @@ class Task:
         self.extra, self.forward = list(extra or []), forward
 
     def __call__(self):
+        if any(is_rupture(e) for e in self.effects):      # thresholds held, fitted through the breaks
+            from .rupture import rupture_task_fit
+            return rupture_task_fit(self)
         # a trial step far from equilibrium can overflow before the solver reports the failure, which the
         # fit handles (it steps back); the warnings of such failed solves are not the user's business
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", LinAlgWarning)     # a singular trial tangent: the solve fails
             return self._fit()
 
     def _fit(self):
