@@ -57,3 +57,15 @@ def test_fit_counts_the_warnings_of_its_solves_and_the_result_is_unchanged():
     assert res.to_json()["numerical_warnings"] == res.numerical_warnings
     assert plain.numerical_warnings == {}
     assert res.params == plain.params
+
+
+def test_a_diagnosis_sums_the_warnings_of_its_fits_once_each():
+    from types import SimpleNamespace
+
+    from panto_mj.discover.diagnose import _warnings
+    a = SimpleNamespace(numerical_warnings={"overflow": 3})
+    b = SimpleNamespace(numerical_warnings={"overflow": 1, "invalid value": 2})
+    out = _warnings([a, None, b, a])                      # the improved fit is also one of the pool's
+    assert out["counts"] == {"overflow": 4, "invalid value": 2}
+    assert out["summary"].startswith("6 floating-point warnings") and "candidate fits" in out["summary"]
+    assert _warnings([None, SimpleNamespace(numerical_warnings={})]) == {"counts": {}, "summary": ""}

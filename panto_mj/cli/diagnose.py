@@ -70,6 +70,8 @@ def run(args) -> int:
         print(f"selected {e['label']}: dBIC {e['delta_bic']:.1f}, held-out (5-fold) dCV {cv['delta_cv']:.1f}"
               + ("  (over-fitting suspected)" if cv["overfit_suspected"] else ""))
     print(rep["explanation"])
+    if rep.get("numerical_warnings", {}).get("summary"):
+        print(rep["numerical_warnings"]["summary"], file=sys.stderr)
     for w in wrote + [args.out]:
         print(f"wrote {w}")
     return 0

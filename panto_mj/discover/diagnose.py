@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, NumericalWarnings
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.starts import grid_starts, search as grid_search
 from ..model.estimates import eq16
@@ -215,8 +215,19 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
         report["verdict"] = "unexplained"
     report["explanation"] = explain(report, base, located, note)
     attach_rupture(report, improved, lat)
+    report["numerical_warnings"] = _warnings([base, improved] + [c.get("res") for c in screen + pool])
     report["seconds"] = round(time.perf_counter() - t0, 2)
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
+
+
+def _warnings(fits) -> dict:
+    """Floating-point warnings counted by the fits (each once), by kind, and their one-line summary."""
+    nw, seen = NumericalWarnings(), set()
+    for r in fits:
+        if r is not None and id(r) not in seen:
+            seen.add(id(r))
+            nw.merge(getattr(r, "numerical_warnings", {}))
+    return {"counts": nw.counts, "summary": nw.summary("the candidate fits")}
 
 
 def null_statistic(recs, jobs=1) -> float:
