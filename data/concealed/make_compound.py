@@ -26,8 +26,6 @@ every sample value (or Newton continuation into compression).
 """
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -37,7 +35,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 sys.path.insert(0, str(HERE))
 
-from make_concealed import BASE, cycle, into_compression, monotonic, two_cycles, two_speeds  # noqa: E402
+from make_concealed import (BASE, command_line, cycle, into_compression, merge_key, monotonic,  # noqa: E402
+                            two_cycles, two_speeds)
 from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
 from panto_mj.model.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance,  # noqa: E402
                                     PivotFriction, PivotPlasticity, PivotViscosity, ShearNonlinearity)
@@ -150,18 +149,9 @@ def make_all(outdir, key_path=None, seed=4051):
                      "effects": names, "labels": [e.label() for e in effects], "parameters": theta, "base": base,
                      "lattice": lat.spec(), "where": where, "sparse": is_sparse}
         print(f"  {name}", file=sys.stderr, flush=True)
-    if key_path:
-        kp = Path(key_path)
-        old = json.loads(kp.read_text()) if kp.exists() else {}
-        old.update(key)
-        kp.write_text(json.dumps(old, indent=1, sort_keys=True) + "\n")
+    merge_key(key_path, key)
     return key
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("outdir", nargs="?", default=str(HERE))
-    ap.add_argument("--key", default=str(HERE.parents[1] / "tests" / "concealed_key.json"))
-    a = ap.parse_args()
-    k = make_all(a.outdir, a.key)
-    print(f"wrote {len(k)} recordings to {a.outdir}; answer key merged into {a.key}")
+    command_line(make_all, __doc__)

@@ -168,15 +168,28 @@ def make_all(outdir, key_path=None, seed=2026):
         key[name] = {"verdict": "none" if effect is None else effect.name,
                      "parameters": theta, "base": base, "lattice": lat.spec(),
                      "where": {} if effect is None else effect.where(lat)}
-    if key_path:
-        Path(key_path).write_text(json.dumps(key, indent=1, sort_keys=True) + "\n")
+    merge_key(key_path, key)
     return key
 
 
-if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def merge_key(key_path, key) -> None:
+    """Merge ``key`` into the answer key file (the other generators' entries stay)."""
+    if key_path:
+        kp = Path(key_path)
+        old = json.loads(kp.read_text()) if kp.exists() else {}
+        old.update(key)
+        kp.write_text(json.dumps(old, indent=1, sort_keys=True) + "\n")
+
+
+def command_line(make_all, doc) -> None:
+    """``python make_X.py [OUTDIR] [--key tests/concealed_key.json]`` of every generator here."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir", nargs="?", default=str(HERE))
     ap.add_argument("--key", default=str(HERE.parents[1] / "tests" / "concealed_key.json"))
     a = ap.parse_args()
     k = make_all(a.outdir, a.key)
-    print(f"wrote {len(k)} recordings to {a.outdir}; answer key in {a.key}")
+    print(f"wrote {len(k)} recordings to {a.outdir}; answer key merged into {a.key}")
+
+
+if __name__ == "__main__":
+    command_line(make_all, __doc__)

@@ -32,8 +32,6 @@ the first event), ``events`` (u and elements of every event), ``rupture``
 """
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -43,7 +41,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 sys.path.insert(0, str(HERE))
 
-from make_concealed import BASE  # noqa: E402
+from make_concealed import BASE, command_line, merge_key  # noqa: E402
 from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
 from panto_mj.model.effects import LocalDefect  # noqa: E402
 from panto_mj.model.effects.compose import compose  # noqa: E402
@@ -187,18 +185,9 @@ def make_all(outdir, key_path=None, seed=3607):
                          "modulus": crit.modulus, "seed": crit.seed,
                          "truth_solver": "mujoco" if np.all(np.diff(u) > 0) else "reference"}}
         print(f"  {name}: {names or 'none'} on {latname}, {len(events)} events", file=sys.stderr, flush=True)
-    if key_path:
-        kp = Path(key_path)
-        old = json.loads(kp.read_text()) if kp.exists() else {}
-        old.update(key)
-        kp.write_text(json.dumps(old, indent=1, sort_keys=True) + "\n")
+    merge_key(key_path, key)
     return key
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("outdir", nargs="?", default=str(HERE))
-    ap.add_argument("--key", default=str(HERE.parents[1] / "tests" / "concealed_key.json"))
-    a = ap.parse_args()
-    k = make_all(a.outdir, a.key)
-    print(f"wrote {len(k)} recordings to {a.outdir}; answer key merged into {a.key}")
+    command_line(make_all, __doc__)
