@@ -35,7 +35,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 sys.path.insert(0, str(HERE))
 
-from make_concealed import (BASE, command_line, cycle, into_compression, merge_key, monotonic,  # noqa: E402
+from make_concealed import (BASE, command_line, cycle, into_compression, merge_key, pivot_track, monotonic,  # noqa: E402
                             two_cycles, two_speeds)
 from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
 from panto_mj.model.effects import (AxialNonlinearity, GripCompliance, LocalDefect, PivotCompliance,  # noqa: E402
@@ -126,14 +126,7 @@ def make_all(outdir, key_path=None, seed=4051):
         R = pred.R + sR * r.standard_normal(len(u))
         xy = None
         if with_xy:
-            xy = np.full((len(u), lat.n_main, 2), np.nan)
-            piv = lat.pivots
-            xy[:, piv] = pred.xy[:, piv] + 0.05 * r.standard_normal((len(u), len(piv), 2))
-            lost = r.random((len(u), len(piv))) < 0.02
-            sub = xy[:, piv]
-            sub[lost] = np.nan
-            xy[:, piv] = sub
-            xy = np.round(xy, 5)
+            xy = np.round(pivot_track(pred.xy, lat, r), 5)
         if not is_sparse:
             R[r.random(len(u)) < 0.01] = np.nan
         R = np.round(R, 3 if is_sparse else 6)

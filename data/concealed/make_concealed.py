@@ -133,6 +133,20 @@ def _truth(effect, theta, lat, u, t):
     return Prediction(res.R[idx], res.main_xy[idx])
 
 
+def pivot_track(xy_true, lat, r):
+    """Pivot positions as a camera tracks them: 0.05 mm noise, 2 % of the samples lost (NaN), other
+    nodes untracked (NaN); ``r`` a NumPy Generator (its draws in this order keep the shipped files)."""
+    n = len(xy_true)
+    xy = np.full((n, lat.n_main, 2), np.nan)
+    piv = lat.pivots
+    xy[:, piv] = xy_true[:, piv] + 0.05 * r.standard_normal((n, len(piv), 2))
+    lost = r.random((n, len(piv))) < 0.02            # camera lost the node
+    sub = xy[:, piv]
+    sub[lost] = np.nan
+    xy[:, piv] = sub
+    return xy
+
+
 def make_all(outdir, key_path=None, seed=2026):
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
@@ -148,13 +162,7 @@ def make_all(outdir, key_path=None, seed=2026):
         R = pred.R + 0.002 * r.standard_normal(len(u))
         xy = None
         if with_xy:
-            xy = np.full((len(u), lat.n_main, 2), np.nan)
-            piv = lat.pivots
-            xy[:, piv] = pred.xy[:, piv] + 0.05 * r.standard_normal((len(u), len(piv), 2))
-            lost = r.random((len(u), len(piv))) < 0.02            # camera lost the node
-            sub = xy[:, piv]
-            sub[lost] = np.nan
-            xy[:, piv] = sub
+            xy = pivot_track(pred.xy, lat, r)
         drop = r.random(len(u)) < 0.01                             # dropped force samples
         R[drop] = np.nan
         R = np.round(R, 6)

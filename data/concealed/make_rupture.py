@@ -41,7 +41,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 sys.path.insert(0, str(HERE))
 
-from make_concealed import BASE, command_line, merge_key  # noqa: E402
+from make_concealed import BASE, command_line, merge_key, pivot_track  # noqa: E402
 from panto_mj.io.recording import make_recording, write_recording  # noqa: E402
 from panto_mj.model.effects import LocalDefect  # noqa: E402
 from panto_mj.model.effects.compose import compose  # noqa: E402
@@ -151,14 +151,7 @@ def make_all(outdir, key_path=None, seed=3607):
         R = pred.R + 0.002 * r.standard_normal(len(u))
         xy = None
         if with_xy:
-            xy = np.full((len(u), lat.n_main, 2), np.nan)
-            piv = lat.pivots
-            xy[:, piv] = pred.xy[:, piv] + 0.05 * r.standard_normal((len(u), len(piv), 2))
-            lost = r.random((len(u), len(piv))) < 0.02
-            sub = xy[:, piv]
-            sub[lost] = np.nan
-            xy[:, piv] = sub
-            xy = np.round(xy, 5)
+            xy = np.round(pivot_track(pred.xy, lat, r), 5)
         R[r.random(len(u)) < 0.01] = np.nan
         R = np.round(R, 6)
         sigma = ({"R_N": 0.002, "xy_mm": 0.05} if with_xy else {"R_N": 0.002}) if with_sigma else None
