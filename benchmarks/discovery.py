@@ -1,6 +1,6 @@
 """Blind discovery on the concealed recordings: set-level confusion, false discoveries, parameter errors, times.
 
-    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling] [--calibrate N]
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling] [--calibrate N [--resume]]
 
 Runs ``diagnose`` on every recording of data/concealed/ without looking at
 the answer key, then compares the set of effects found with the key's
@@ -10,7 +10,9 @@ the time per recording by lattice (target: ≤ 2 min for the paper specimen,
 ≤ 5 min for 12×2, on 2 cores).  ``--scaling`` also diagnoses larger
 lattices.  ``--calibrate N`` runs the parametric bootstrap of base fits
 that calibrates the selection threshold (N replicates per seed recording)
-and prints the false-discovery rate at the threshold in use.
+and prints the false-discovery rate at the threshold in use; with ``--resume``
+it keeps the replicates already in benchmarks/calibration.json and runs only
+the missing ones (the same noise seeds, so the union is what one run gives).
 """
 from __future__ import annotations
 
@@ -38,9 +40,11 @@ def main():
     ap.add_argument("--calibrate", type=int, default=0, metavar="N",
                     help="parametric bootstrap of base fits: N replicates per seed recording; prints the "
                          "null distribution of the smallest ΔBIC and the false-discovery rate at D_CRIT")
+    ap.add_argument("--resume", action="store_true",
+                    help="with --calibrate: keep the replicates in benchmarks/calibration.json, run the rest")
     args = ap.parse_args()
     if args.calibrate:
-        calibration(args.calibrate, args.jobs or 1)
+        calibration(args.calibrate, args.jobs or 1, resume=args.resume)
         return
     if args.scaling:
         scaling(args.jobs)
@@ -231,14 +235,14 @@ def rupture_rows(results, key):
     print(f"first broken element named or among the equally plausible: {hits}/{len(rows)}")
 
 
-def calibration(n_per, jobs):
+def calibration(n_per, jobs, resume=False):
     """Threshold calibration on base-model data (panto_mj.discover.calibrate), written to calibration.json.
 
     Seeds, each a protocol the diagnosis meets, made and replicated by a code path other than the fit's:
     A: paper specimen, monotonic to 12 mm at 0.1 mm/s (48 samples, time, force and pivot positions, σ
     given), MuJoCo twin; B: paper specimen, a load-unload cycle (59 samples, force only, no time, no σ:
     estimated), arc-length path; C: 10×2 lattice, monotonic (40 samples, force and positions, σ given),
-    MuJoCo twin, N/4 replicates (a 10×2 diagnosis costs several times more).
+    MuJoCo twin, N/3 replicates (a 10×2 diagnosis costs several times more).
     """
     from panto_mj.discover.calibrate import calibrate
     from panto_mj.discover.generators import base_recording
@@ -254,14 +258,19 @@ def calibration(n_per, jobs):
              ("B: 6x1 cycle, force only, no time, no sigma (arc-length)", "riks", n_per,
               base_recording(lat, th, uB, sigma_R=0.003, nodes="none", sigma_in_json=False, seed=78,
                              generator="riks")),
-             ("C: 10x2 monotonic, force+positions (MuJoCo)", "mujoco", max(1, n_per // 4),
+             ("C: 10x2 monotonic, force+positions (MuJoCo)", "mujoco", max(1, n_per // 3),
               base_recording(Lattice(10, 2, 13.0, 4), th, uC, seed=79, generator="mujoco"))]
     t0 = time.perf_counter()
+    old = json.loads((ROOT / "benchmarks" / "calibration.json").read_text())["null"] if resume else []
     rows = []
     for k, (name, gen, n, rec) in enumerate(seeds):
-        out = calibrate([rec], n_per=n, jobs=jobs, seed=1000 + 100 * k, generator=gen, names=[name],
-                        progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
-        rows += out["null"]
+        have = [r for r in old if r["seed_recording"] == name]
+        rows += have
+        first = 1 + max((r["replicate"] for r in have), default=-1)
+        if first < n:
+            out = calibrate([rec], n_per=n - first, jobs=jobs, seed=1000 + 100 * k, generator=gen, names=[name],
+                            start=first, progress=lambda s: print("  " + s, file=sys.stderr, flush=True))
+            rows += out["null"]
         _calibration_table(rows, [s[0] for s in seeds[:k + 1]], time.perf_counter() - t0)   # after every seed
 
 

@@ -33,10 +33,12 @@ from .selection import threshold_from_null
 __all__ = ["bootstrap_replicates", "calibrate"]
 
 
-def bootstrap_replicates(rec, n, seed=0, generator="forward"):
+def bootstrap_replicates(rec, n, seed=0, generator="forward", start=0):
     """``n`` recordings drawn from the base fit of ``rec`` (same protocol, channels, σ from the fit).
 
-    The replicates carry σ in their metadata when ``rec`` did (else the diagnosis estimates it)."""
+    Replicate ``i`` (``start ≤ i < start + n``) uses noise seed ``seed + i``, so a run can be continued
+    where an earlier one stopped and give the same replicates.  The replicates carry σ in their
+    metadata when ``rec`` did (else the diagnosis estimates it)."""
     r0 = copy.copy(rec)
     r0.sigma = estimate_sigma(rec)
     res = fit([r0])
@@ -45,7 +47,7 @@ def bootstrap_replicates(rec, n, seed=0, generator="forward"):
     sR, sxy = res.sigma["R_N"], res.sigma.get("xy_mm", 0.0)
     out = []
     if generator == "forward":
-        for i in range(n):
+        for i in range(start, start + n):
             r = synthetic_recording(ModelSpec(rec.lattice), th, rec.u_mm, t_s=rec.t_s, sigma_R=sR, sigma_xy=sxy,
                                     nodes=nodes, seed=seed + i, description="bootstrap replicate")
             if not rec.sigma:
@@ -53,7 +55,7 @@ def bootstrap_replicates(rec, n, seed=0, generator="forward"):
             out.append(r)
         return out, th
     pred = base_prediction(rec.lattice, th, rec.u_mm, generator)
-    for i in range(n):
+    for i in range(start, start + n):
         out.append(base_recording(rec.lattice, th, rec.u_mm, t_s=rec.t_s, sigma_R=sR, sigma_xy=sxy,
                                   nodes="none" if rec.xy is None else "pivots", sigma_in_json=bool(rec.sigma),
                                   seed=seed + i, generator=generator, prediction=pred))
@@ -65,7 +67,8 @@ def _null(rec):
     return null_statistic([rec], jobs=1)
 
 
-def calibrate(seed_recordings, n_per=8, jobs=1, progress=None, seed=1000, generator="forward", names=None):
+def calibrate(seed_recordings, n_per=8, jobs=1, progress=None, seed=1000, generator="forward", names=None,
+              start=0):
     """Null values of the smallest D and the threshold they imply (see the module docstring).
 
     Parameters
@@ -79,17 +82,20 @@ def calibrate(seed_recordings, n_per=8, jobs=1, progress=None, seed=1000, genera
     generator : {'mujoco', 'riks', 'forward'} or list of them (one per seed recording)
     names : list of str, optional
         Names of the seed recordings in the output (default: their paths).
+    start : int or list of int
+        Index of the first replicate per seed recording (to continue an earlier run; default 0).
     """
     say = progress or (lambda s: None)
     gens = list(generator) if isinstance(generator, (list, tuple)) else [generator] * len(seed_recordings)
+    starts = list(start) if isinstance(start, (list, tuple)) else [start] * len(seed_recordings)
     reps, meta = [], []
     for j, rec in enumerate(seed_recordings):
         name = (names[j] if names else None) or str(getattr(rec, "path", None) or j)
-        rr, th = bootstrap_replicates(rec, n_per, seed + 100 * j, gens[j])
+        rr, th = bootstrap_replicates(rec, n_per, seed + 100 * j, gens[j], start=starts[j])
         say(f"{name}: {len(rr)} replicates from the base fit a = {th['a']:.4g}, b = {th['b']:.4g}, "
             f"s = {th['s']:.4g} ({gens[j]})")
         reps += rr
-        meta += [(name, i, gens[j]) for i in range(len(rr))]
+        meta += [(name, starts[j] + i, gens[j]) for i in range(len(rr))]
     ex = jobs if isinstance(jobs, Executor) else LocalExecutor(max(1, int(jobs)))
     done = (lambda i, d: say(f"{meta[i][0]} replicate {meta[i][1]}: min D = "
                              f"{'-' if d is None else f'{d:.2f}'}"))
