@@ -111,3 +111,19 @@ def test_false_discoveries_on_a_parametric_bootstrap_of_a_base_fit_are_rare():
     out = calibrate([seed_rec], n_per=5, jobs=2, seed=500)
     assert out["n"] == 5
     assert out["false_at_D_CRIT"] <= 1
+
+
+def test_a_continued_calibration_draws_the_replicates_a_single_run_draws():
+    """Replicate i carries noise seed seed+i whatever run makes it, so ``--resume`` completes a run exactly."""
+    from panto_mj.discover.calibrate import bootstrap_replicates
+    from panto_mj.identify.synthetic import synthetic_recording
+    from panto_mj.model.lattice import paper_specimen
+    from panto_mj.model.params import ModelSpec
+    u = np.linspace(0.5, 12, 16)
+    rec = synthetic_recording(ModelSpec(paper_specimen()), {"a": 6.5, "b": 2.0, "s": 2.2}, u, nodes="none",
+                              seed=4)
+    whole, th = bootstrap_replicates(rec, 3, seed=40)
+    rest, th2 = bootstrap_replicates(rec, 1, seed=40, start=2)
+    assert th == th2
+    np.testing.assert_array_equal(rest[0].R_N, whole[2].R_N)
+    assert not np.array_equal(whole[1].R_N, whole[2].R_N)
