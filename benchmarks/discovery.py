@@ -36,7 +36,9 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated recording names ('-' for none)")
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
-    ap.add_argument("--scaling", action="store_true", help="also time diagnoses of 20x3 recordings")
+    ap.add_argument("--scaling", nargs="?", const="all", default="",
+                    help="also time diagnoses of 12x2 and 20x3 recordings (optionally only those whose name "
+                         "starts with one of these comma-separated prefixes, e.g. 12x2)")
     ap.add_argument("--calibrate", type=int, default=0, metavar="N",
                     help="parametric bootstrap of base fits: N replicates per seed recording; prints the "
                          "null distribution of the smallest ΔBIC and the false-discovery rate at D_CRIT")
@@ -47,7 +49,7 @@ def main():
         calibration(args.calibrate, args.jobs or 1, resume=args.resume)
         return
     if args.scaling:
-        scaling(args.jobs)
+        scaling(args.jobs, None if args.scaling == "all" else args.scaling.split(","))
     recs = sorted(p.with_suffix("") for p in (ROOT / "data" / "concealed").glob("rec_*.csv"))
     if args.only:
         keep = set(args.only.split(","))
@@ -297,8 +299,8 @@ def _calibration_table(rows, names, seconds):
     (ROOT / "benchmarks" / "calibration.json").write_text(json.dumps(out, indent=1))
 
 
-def scaling(jobs):
-    """Diagnosis time on larger lattices."""
+def scaling(jobs, only=None):
+    """Diagnosis time on larger lattices (``only``: prefixes of the row names to run)."""
     from panto_mj.model.effects import GripCompliance, PivotViscosity
     from panto_mj.model.lattice import Lattice
     from panto_mj.model.params import ModelSpec
@@ -307,9 +309,11 @@ def scaling(jobs):
     u = np.linspace(0, 12, 80)
     up = np.linspace(0, 12, 60)
     hold = np.concatenate([up, np.full(20, 12.0), up[::-1][1:]])      # a cycle with a 20 s hold
+    # c_visc = 2 N·mm·s/rad, as in rec_21: with 1.0 the hold relaxes by less than the noise and the
+    # recording fits to noise (measured: `none` in 23 s), so it timed no search
     rows = [("12x2 cycle + hold, pivot viscosity", synthetic_recording(
                 ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotViscosity()]),
-                {"a": 6.5, "b": 2.0, "s": 2.2, "c_visc": 1.0}, hold, t_s=np.arange(len(hold)) * 1.0, seed=7)),
+                {"a": 6.5, "b": 2.0, "s": 2.2, "c_visc": 2.0}, hold, t_s=np.arange(len(hold)) * 1.0, seed=7)),
             ("12x2 cycle + hold, base model", synthetic_recording(
                 ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0), {"a": 6.5, "b": 2.0, "s": 2.2}, hold,
                 t_s=np.arange(len(hold)) * 1.0, seed=8)),
@@ -319,6 +323,8 @@ def scaling(jobs):
                 {"a": 6.5, "b": 2.0, "s": 2.2, "k_grip": 0.5}, u, seed=5))]
     print(f"{'recording':>36} {'dofs':>6} {'verdict':>12} {'effects':>24} {'wall s':>7} {'CPU s':>6}")
     for name, rec in rows:
+        if only and not any(name.startswith(o) for o in only):
+            continue
         t0, c0 = time.perf_counter(), cpu_seconds()
         d = diagnose([rec], jobs=jobs)
         dofs = ModelSpec(rec.lattice, u_max=12.0).build({"a": 1, "b": 1, "s": 1}).n
