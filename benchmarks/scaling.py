@@ -17,7 +17,8 @@ s = 2.2 N·mm), in a fresh subprocess so that its peak memory is its own:
 Then the fitted growth exponents (time ∝ nv^k, least squares over the
 lattices), and the throughput of a ``--sweep``-point grid (``panto-mj
 sweep``'s engine) on 2 local processes vs a 2-worker ``LocalCluster``, and of
-``simulate_batch`` (mujoco.rollout) vs sequential runs of 16 stiffness sets.
+``simulate_batch`` (mujoco.rollout) vs sequential runs of 16 stiffness sets
+(paper specimen and 20×3).
 Times are wall-clock seconds of this machine in this run (CPU time in
 brackets where other jobs share the cores).
 """
@@ -124,13 +125,13 @@ def sweep_throughput(n_points):
     return rows, same
 
 
-def batch_throughput(nset=16, points=10):
+def batch_throughput(nset=16, points=10, lattice=None):
     from panto_mj.model.lattice import paper_specimen
     from panto_mj.twin.batch import scaled_twin, simulate_batch
     from panto_mj.twin.quasistatic import SimOptions, simulate
     from panto_mj.twin.read import read_twin
     from panto_mj.twin.spec import generate
-    tw = read_twin(generate(paper_specimen(), *ABS))
+    tw = read_twin(generate(lattice or paper_specimen(), *ABS))
     sets = [(6.5 * f, 2.0, 2.2 * g) for f in (0.5, 1.0, 1.5, 2.0) for g in (0.25, 0.5, 1.0, 2.0)][:nset]
     opt = SimOptions(points=points)
     t = time.perf_counter()
@@ -204,11 +205,13 @@ def main():
     srows, same = sweep_throughput(args.sweep)
     print(f"\n{args.sweep}-point sweep (6x1, 10 Newton points each; identical tables: {same})")
     table(["executor", "points", "s", "points/s"], [[a, str(n), f"{t:.2f}", f"{n / t:.1f}"] for a, n, t in srows])
-    brows, err, nok = batch_throughput()
-    print(f"\nbatch MuJoCo runs, paper specimen, 16 stiffness sets x 10 points "
-          f"(max |ΔR|/R(1) vs sequential over the {nok} sets both settled: {err:.1e})")
-    table(["run", "sets", "s", "curves/s", "steps"],
-          [[a, str(n), f"{t:.2f}", f"{n / t:.2f}", str(st)] for a, n, t, st in brows])
+    from panto_mj.model.lattice import Lattice
+    for name, lat in (("paper specimen", None), ("20x3", Lattice(20, 3, 13.0, 4))):
+        brows, err, nok = batch_throughput(lattice=lat)
+        print(f"\nbatch MuJoCo runs, {name}, 16 stiffness sets x 10 points "
+              f"(max |ΔR|/R(1) vs sequential over the {nok} sets both settled: {err:.1e})")
+        table(["run", "sets", "s", "curves/s", "steps"],
+              [[a, str(n), f"{t:.2f}", f"{n / t:.2f}", str(st)] for a, n, t, st in brows])
     return 0
 
 
