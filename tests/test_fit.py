@@ -50,6 +50,22 @@ def test_unknown_sigma_is_estimated_and_said():
         assert abs(res.params[k] - v) <= 3 * res.stderr[k]
 
 
+def test_with_one_channel_an_estimated_sigma_changes_only_the_uncertainty_scale():
+    """Force only: σ scales the whole objective, so the estimate fits the same a, b, s as a given σ
+    (the fit stops after one round), and σ² is the mean square residual."""
+    given = _rec(9, nodes="none")
+    unknown = _rec(9, nodes="none")
+    unknown.sigma = {}
+    a, b = fit([given]), fit([unknown])
+    assert b.sigma_estimated and not a.sigma_estimated
+    for k in TRUTH:
+        np.testing.assert_allclose(b.params[k], a.params[k], rtol=1e-4)
+    np.testing.assert_allclose(b.sigma["R_N"], 0.002, rtol=0.15)
+    scale = b.sigma["R_N"] / 0.002                       # stderr ∝ σ at one minimiser
+    for k in TRUTH:
+        np.testing.assert_allclose(b.stderr[k], a.stderr[k] * scale, rtol=0.02)
+
+
 def test_loading_unloading_and_holds_are_fitted_path_independently():
     up = np.linspace(0, 12, 81)
     u = np.concatenate([up, np.full(20, 12.0), up[::-1][1:61], up[20:60]])   # load, hold, unload, reload

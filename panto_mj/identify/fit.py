@@ -352,6 +352,8 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
             for c in est:
                 r = _pred_values(c, preds[c.rec]) - c.data
                 sig[id(c)] = max(float(np.sqrt(np.mean(r * r))), 1e-12)
+            if len(chans) == 1:
+                break                             # one channel: its σ only scales the objective, same minimiser
         if sol.status == 0:
             status, message = FitStatus.MAX_EVALUATIONS, f"stopped after {sol.nfev} evaluations"
         else:
