@@ -85,19 +85,27 @@ class Axial:
         return e, g, H.reshape(len(e), 16)
 
 
-def _dtheta(e):
-    """Gradient g (n, 2) and Hessian M (n, 2, 2) of the polar angle of vectors e (n, 2)."""
-    ex, ey = e[:, 0], e[:, 1]
-    r2 = ex * ex + ey * ey
-    g = np.empty_like(e)
-    g[:, 0] = -ey / r2
-    g[:, 1] = ex / r2
-    r4 = r2 * r2
-    M = np.empty((len(e), 2, 2))
-    M[:, 0, 0] = 2 * ex * ey / r4
-    M[:, 1, 1] = -M[:, 0, 0]
-    M[:, 0, 1] = M[:, 1, 0] = (ey * ey - ex * ex) / r4
-    return g, M
+# dΔ/dx_(a,b,c,d) = (g1, −g1, −g2, g2) with g_v = ∂θ_v/∂e_v; the curvature blocks of Δ = θ2 − θ1 are
+# ∓M_v on the diagonal pairs of e_v's points and ±M_v off it (M_v = ∂²θ_v/∂e_v²).
+_G_SIGN = np.array([1.0, -1.0, -1.0, 1.0])
+_G_VEC = np.array([0, 0, 1, 1])
+
+
+def _curvature_pattern():
+    """(row, column, sign, source) of the 32 Hessian entries that the two angle curvatures fill."""
+    rows, cols, sign, src = [], [], [], []
+    for v, (i, j, sg) in enumerate(((0, 1, -1.0), (2, 3, 1.0))):
+        for p, r, s in ((i, i, sg), (j, j, sg), (i, j, -sg), (j, i, -sg)):
+            for k in range(2):
+                for m in range(2):
+                    rows.append(2 * p + k)
+                    cols.append(2 * r + m)
+                    sign.append(s)
+                    src.append(4 * v + 2 * k + m)
+    return np.array(rows), np.array(cols), np.array(sign), np.array(src)
+
+
+_H_ROW, _H_COL, _H_SIGN, _H_SRC = _curvature_pattern()
 
 
 @dataclass
@@ -139,30 +147,23 @@ class Angle:
         return np.angle(np.exp(1j * (ang - self.rest)))
 
     def evaluate(self, X, hessian=True):
-        q = self.quads
-        e1, e2 = X[q[:, 1]] - X[q[:, 0]], X[q[:, 3]] - X[q[:, 2]]
-        ang = np.arctan2(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0], (e1 * e2).sum(1))
+        P = X[self.quads]                               # (n, 4, 2): points a, b, c, d
+        E = P[:, 1::2] - P[:, 0::2]                     # (n, 2, 2): e1 = x_b − x_a, e2 = x_d − x_c
+        ex, ey = E[..., 0], E[..., 1]
+        ang = np.arctan2(ex[:, 0] * ey[:, 1] - ey[:, 0] * ex[:, 1], ex[:, 0] * ex[:, 1] + ey[:, 0] * ey[:, 1])
         x = np.remainder(ang - self.rest + np.pi, 2 * np.pi) - np.pi
         e, de, d2e = self.law.terms(x, self.k)
-        g1, M1 = _dtheta(e1)
-        g2, M2 = _dtheta(e2)
-        G = np.empty((len(e), 8))                       # dΔ/d(x_a, x_b, x_c, x_d)
-        G[:, 0:2], G[:, 2:4], G[:, 4:6], G[:, 6:8] = g1, -g1, -g2, g2
-        g = de[:, None] * G
+        r2 = ex * ex + ey * ey
+        g = np.stack([-ey / r2, ex / r2], axis=-1)      # (n, 2, 2): ∂θ_v/∂e_v, θ_v the polar angle of e_v
+        G = (g[:, _G_VEC] * _G_SIGN[:, None]).reshape(len(e), 8)   # dΔ/d(x_a, x_b, x_c, x_d)
         if not hessian:
-            return e, g, None
+            return e, de[:, None] * G, None
+        r4 = r2 * r2
+        m0, m1 = 2 * ex * ey / r4, (ey * ey - ex * ex) / r4       # ∂²θ_v/∂e_v² = [[m0, m1], [m1, −m0]]
+        W = np.stack([m0, m1, m1, -m0], axis=-1).reshape(len(e), 8) * de[:, None]
         H = (d2e[:, None, None] * G[:, :, None]) * G[:, None, :]
-        S1 = de[:, None, None] * M1
-        S2 = de[:, None, None] * M2
-        H[:, 0:2, 0:2] -= S1
-        H[:, 2:4, 2:4] -= S1
-        H[:, 0:2, 2:4] += S1
-        H[:, 2:4, 0:2] += S1
-        H[:, 4:6, 4:6] += S2
-        H[:, 6:8, 6:8] += S2
-        H[:, 4:6, 6:8] -= S2
-        H[:, 6:8, 4:6] -= S2
-        return e, g, H.reshape(len(e), 64)
+        H[:, _H_ROW, _H_COL] += W[:, _H_SRC] * _H_SIGN
+        return e, de[:, None] * G, H.reshape(len(e), 64)
 
 
 @dataclass
