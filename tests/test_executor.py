@@ -89,3 +89,25 @@ def test_process_cluster_gives_the_local_results():
         out = ex.map(_draw, ITEMS)
     assert values(out) == values(LocalExecutor(2).map(_draw, ITEMS))
     assert len({p for _i, _v, p in out}) == 2
+
+
+class _Timed:
+    """A stand-in candidate fit: records when it ran, returns its name."""
+    ran = []
+
+    def __init__(self, name, stateful):
+        self.name, self.label = name, name
+        self.effects = [type("E", (), {"stateful": stateful})()]
+
+    def __call__(self):
+        _Timed.ran.append(self.name)
+        return self.name
+
+
+def test_candidate_fits_are_handed_out_history_first_and_returned_in_order():
+    from panto_mj.discover.search import run_tasks
+    tasks = [_Timed("elastic1", False), _Timed("friction", True), _Timed("elastic2", False),
+             _Timed("viscosity", True)]
+    _Timed.ran.clear()
+    assert run_tasks(tasks, 1) == ["elastic1", "friction", "elastic2", "viscosity"]
+    assert _Timed.ran == ["friction", "viscosity", "elastic1", "elastic2"]

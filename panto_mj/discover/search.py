@@ -164,9 +164,23 @@ def _call(task):
     return task()
 
 
+def _cost_rank(task):
+    """Submission rank: fits with a history effect (a step-by-step solve of every sample) go first."""
+    return 0 if any(getattr(e, "stateful", False) for e in task.effects) else 1
+
+
 def run_tasks(tasks, jobs, progress=None):
     """Results of ``tasks`` in order, through ``jobs``: an :class:`~panto_mj.parallel.executor.Executor`
-    (local processes or a dask cluster) or a number of local processes."""
+    (local processes or a dask cluster) or a number of local processes.
+
+    The tasks are handed out longest first (history fits before the others, longest-processing-time
+    order), so that no worker is left with one long fit while the others wait; each task's result is
+    the same whatever its order, and the results come back in the order of ``tasks``."""
     ex = jobs if isinstance(jobs, Executor) else LocalExecutor(1 if len(tasks) <= 1 else int(jobs))
-    done = (lambda i, r: progress(f"fitted {tasks[i].label}")) if progress else None
-    return ex.map(_call, tasks, on_result=done)
+    order = sorted(range(len(tasks)), key=lambda i: _cost_rank(tasks[i]))     # stable
+    done = (lambda j, r: progress(f"fitted {tasks[order[j]].label}")) if progress else None
+    got = ex.map(_call, [tasks[i] for i in order], on_result=done)
+    out = [None] * len(tasks)
+    for j, i in enumerate(order):
+        out[i] = got[j]
+    return out
