@@ -19,7 +19,7 @@ from panto_mj.model.effects import PivotFriction, ShearNonlinearity
 ROOT = Path(__file__).resolve().parents[1]
 KEY = json.loads((ROOT / "tests" / "concealed_key.json").read_text())
 ORIGINAL = sorted(n for n in KEY if int(n[4:]) <= 20)
-COMPOUND = sorted(n for n in KEY if int(n[4:]) >= 21)
+COMPOUND = sorted(n for n in KEY if 21 <= int(n[4:]) <= 35)   # rec_36 … are rupture: test_rupture_discovery
 
 
 def true_list(truth):
