@@ -32,7 +32,7 @@ import mujoco.rollout
 import numpy as np
 
 from .options import MjcfError
-from .quasistatic import Simulator, _affine_guess
+from .quasistatic import Simulator, _affine_guess, _linear_guess
 from .read import Twin, qpos_from_positions, read_twin
 from .results import SimError, SimOptions
 
@@ -100,17 +100,28 @@ def scaled_twin(tw: Twin, abs_) -> Twin:
     return dataclasses.replace(tw, m=m, meta=meta)
 
 
-def _start(sim, hist, lam, u):
-    """Put ``sim`` at the predictor of load factor ``lam`` (secant, or the affine stretch first); its servo target."""
+def _start(sim, hist, lam, u, tangent=None):
+    """Put ``sim`` at the predictor of load factor ``lam``; returns (servo target, dq/dλ at rest or None).
+
+    The sequential driver's quadratic predictor (:func:`~panto_mj.twin.quasistatic.simulate`): the
+    first point from the linear response of the twin's model (its tangent at rest kept), the second
+    from the quadratic through rest, that tangent and the first, later ones from the Lagrange
+    extrapolation of the last three settled states; the affine stretch when the linear response
+    cannot be had."""
     Rg = None
     if len(hist) >= 2:
-        Rg = sim.secant(hist, lam)
+        Rg = sim.extrapolate(hist, lam, 2, tangent)
     else:
         sim.restore(hist[0][1])
-        sim.d.qpos[:] = qpos_from_positions(sim.tw, _affine_guess(sim.tw.lattice, u))
+        guess = _linear_guess(sim.tw, u) if not np.any(hist[0][1][0]) else None
+        linear = guess is not None
+        if not linear:
+            guess = _affine_guess(sim.tw.lattice, u)
+        sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
+        tangent = sim.d.qpos / lam if linear and lam != 0 else None
     if Rg is not None and np.isfinite(Rg):
         sim.R = float(Rg)
-    return u + sim.R / sim.kp
+    return u + sim.R / sim.kp, tangent
 
 
 def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_per_round: int = 1,
@@ -137,6 +148,7 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
     ok = np.zeros((n, npt), bool)
     steps = np.zeros(n, int)
     hist = [[(0.0, s.save())] for s in sims]
+    tangents = [None] * n                     # dq/dλ at rest of each set (quadratic predictor)
     m0 = sims[0].m
     nstate = mujoco.mj_stateSize(m0, _STATE)
     tdata = [mujoco.MjData(m0) for _ in range(nthread)]
@@ -146,7 +158,7 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
             u = lam * u_max
             ctrl = np.zeros(n)
             for j in range(n):
-                ctrl[j] = _start(sims[j], hist[j], lam, u)
+                ctrl[j], tangents[j] = _start(sims[j], hist[j], lam, u, tangents[j])
             active = list(range(n))
             trace = {j: [] for j in active}
             rounds = np.zeros(n, int)
@@ -187,7 +199,7 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
                     if stalled and sim.tau * 10 <= options.tau_max_s * (1 + 1e-9):
                         # as the sequential driver: heavier damping, the same point again from its start
                         sim.set_tau(sim.tau * 10)
-                        ctrl[j] = _start(sim, hist[j], lam, u)
+                        ctrl[j], tangents[j] = _start(sim, hist[j], lam, u, tangents[j])
                         trace[j] = []
                     elif not np.isfinite(rj):
                         continue                         # unstable even at the heaviest damping
