@@ -90,3 +90,24 @@ def test_quadratic_bending_is_the_small_angle_limit_of_the_cosine():
     assert 1e-5 < rel.max() < 5e-3          # differs, by a fraction of a percent
     # the difference grows with the deformation (4th-order term of the cosine)
     assert rel[-1] > rel[1]
+
+
+def test_angle_families_evaluated_together_give_each_family_its_own_numbers():
+    """Model.evaluate passes every angle family (bending, shear, friction sliders, dashpots) through one
+    geometry pass; energies, residual, reaction and tangent are those of family-by-family evaluation."""
+    from panto_mj.model.effects import PivotFriction, PivotViscosity, ShearNonlinearity
+    from panto_mj.model.params import ModelSpec
+    spec = ModelSpec(Lattice(4, 2, 13.0, 2), effects=[PivotFriction(), ShearNonlinearity(), PivotViscosity()])
+    m = spec.build({"a": 6.5, "b": 2.0, "s": 2.2, "tau_f": 0.03, "kappa_shear": 5.0, "c_visc": 1.0})
+    for f in m.families:
+        if hasattr(f, "begin_step"):
+            f.begin_step(m.positions(np.zeros(m.n), 0.0), 0.5)
+    assert m._angles is not None and len(m._angles[0]) >= 4
+    apart = m.replace()
+    apart.__dict__["_angles"] = None                      # family by family
+    q = np.random.default_rng(2).normal(0, 0.1, m.n)
+    a, b = m.evaluate(q, 0.3), apart.evaluate(q, 0.3)
+    assert a.split == b.split and a.R == b.R and a.dRdl == b.dRdl
+    np.testing.assert_array_equal(a.s, b.s)
+    np.testing.assert_array_equal(a.dsdl, b.dsdl)
+    assert (a.K != b.K).nnz == 0

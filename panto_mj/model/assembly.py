@@ -25,7 +25,7 @@ from ..errors import InputError
 from .lattice import Lattice
 from .loading import BIAS, LoadCase
 from .laws import Cosine, Quadratic
-from .terms import Angle, Axial
+from .terms import Angle, Axial, angle_terms
 
 __all__ = ["Model", "Stiffness", "build_model", "Evaluation"]
 
@@ -175,14 +175,29 @@ class Model:
         c = np.concatenate([f.coords.ravel() for f in self.families])
         return c
 
+    @cached_property
+    def _angles(self):
+        """Families evaluated together by :func:`~panto_mj.model.terms.angle_terms` (angle springs
+        whose ``evaluate`` is Angle's), their stacked quadruples; None with fewer than two."""
+        idx = [i for i, f in enumerate(self.families)
+               if isinstance(f, Angle) and type(f).evaluate is Angle.evaluate]
+        if len(idx) < 2:
+            return None
+        return idx, np.concatenate([self.families[i].quads for i in idx])
+
     # ---------------------------------------------------------- evaluation
     def evaluate(self, q, lam, hessian=True) -> Evaluation:
         """Energy split, residual, reaction and (optionally) tangent at (q, λ)."""
         X = self.positions(q, lam)
         es, gs, hs = [], [], []
         split = {}
-        for f in self.families:
-            e, g, h = f.evaluate(X, hessian)
+        together = {}
+        if self._angles is not None:           # one geometry pass for every angle family
+            idx, quads = self._angles
+            fams = [self.families[i] for i in idx]
+            together = dict(zip(idx, angle_terms(X, quads, [(f.rest, f.k, f.law) for f in fams], hessian)))
+        for i, f in enumerate(self.families):
+            e, g, h = together[i] if i in together else f.evaluate(X, hessian)
             split[f.kind] = split.get(f.kind, 0.0) + float(e.sum())
             es.append(e)
             gs.append(g.ravel())

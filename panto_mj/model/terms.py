@@ -147,23 +147,45 @@ class Angle:
         return np.angle(np.exp(1j * (ang - self.rest)))
 
     def evaluate(self, X, hessian=True):
-        P = X[self.quads]                               # (n, 4, 2): points a, b, c, d
-        E = P[:, 1::2] - P[:, 0::2]                     # (n, 2, 2): e1 = x_b − x_a, e2 = x_d − x_c
-        ex, ey = E[..., 0], E[..., 1]
-        ang = np.arctan2(ex[:, 0] * ey[:, 1] - ey[:, 0] * ex[:, 1], ex[:, 0] * ex[:, 1] + ey[:, 0] * ey[:, 1])
-        x = np.remainder(ang - self.rest + np.pi, 2 * np.pi) - np.pi
-        e, de, d2e = self.law.terms(x, self.k)
-        r2 = ex * ex + ey * ey
-        g = np.stack([-ey / r2, ex / r2], axis=-1)      # (n, 2, 2): ∂θ_v/∂e_v, θ_v the polar angle of e_v
-        G = (g[:, _G_VEC] * _G_SIGN[:, None]).reshape(len(e), 8)   # dΔ/d(x_a, x_b, x_c, x_d)
-        if not hessian:
-            return e, de[:, None] * G, None
+        return angle_terms(X, self.quads, [(self.rest, self.k, self.law)], hessian)[0]
+
+
+def angle_terms(X, quads, parts, hessian=True):
+    """Energy, gradient and Hessian of angle springs of several families in one pass over the geometry.
+
+    ``quads`` (n, 4) stacks the families' point quadruples; ``parts`` gives, in the same order, each
+    family's (rest angle Δ₀ in rad, stiffness k in N·mm, law) for its rows.  Returns one (e, g, H)
+    per part, as :meth:`Angle.evaluate` would (the same numbers: every operation is per element).
+    """
+    P = X[quads]                                    # (n, 4, 2): points a, b, c, d
+    E = P[:, 1::2] - P[:, 0::2]                     # (n, 2, 2): e1 = x_b − x_a, e2 = x_d − x_c
+    ex, ey = E[..., 0], E[..., 1]
+    ang = np.arctan2(ex[:, 0] * ey[:, 1] - ey[:, 0] * ex[:, 1], ex[:, 0] * ex[:, 1] + ey[:, 0] * ey[:, 1])
+    n = len(ang)
+    if len(parts) == 1:
+        rest, k, law = parts[0]
+        e, de, d2e = law.terms(np.remainder(ang - rest + np.pi, 2 * np.pi) - np.pi, k)
+        bounds = [0, n]
+    else:
+        e, de, d2e = np.empty(n), np.empty(n), np.empty(n)
+        bounds = [0]
+        for rest, k, law in parts:
+            lo, hi = bounds[-1], bounds[-1] + len(k)
+            x = np.remainder(ang[lo:hi] - rest + np.pi, 2 * np.pi) - np.pi
+            e[lo:hi], de[lo:hi], d2e[lo:hi] = law.terms(x, k)
+            bounds.append(hi)
+    r2 = ex * ex + ey * ey
+    g = np.stack([-ey / r2, ex / r2], axis=-1)      # (n, 2, 2): ∂θ_v/∂e_v, θ_v the polar angle of e_v
+    G = (g[:, _G_VEC] * _G_SIGN[:, None]).reshape(n, 8)   # dΔ/d(x_a, x_b, x_c, x_d)
+    grad = de[:, None] * G
+    if hessian:
         r4 = r2 * r2
         m0, m1 = 2 * ex * ey / r4, (ey * ey - ex * ex) / r4       # ∂²θ_v/∂e_v² = [[m0, m1], [m1, −m0]]
-        W = np.stack([m0, m1, m1, -m0], axis=-1).reshape(len(e), 8) * de[:, None]
+        W = np.stack([m0, m1, m1, -m0], axis=-1).reshape(n, 8) * de[:, None]
         H = (d2e[:, None, None] * G[:, :, None]) * G[:, None, :]
         H[:, _H_ROW, _H_COL] += W[:, _H_SRC] * _H_SIGN
-        return e, de[:, None] * G, H.reshape(len(e), 64)
+        H = H.reshape(n, 64)
+    return [(e[lo:hi], grad[lo:hi], H[lo:hi] if hessian else None) for lo, hi in zip(bounds[:-1], bounds[1:])]
 
 
 @dataclass
