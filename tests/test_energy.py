@@ -111,3 +111,10 @@ def test_angle_families_evaluated_together_give_each_family_its_own_numbers():
     np.testing.assert_array_equal(a.s, b.s)
     np.testing.assert_array_equal(a.dsdl, b.dsdl)
     assert (a.K != b.K).nnz == 0
+    X = m.positions(q, 0.3)
+    some = [i for i, f in enumerate(m.families) if f.kind in ("s", "f", "a")]   # a subset, mixed kinds
+    for i, (e, g, h) in zip(some, m.family_terms(X, False, some)):
+        e0, g0, _ = m.families[i].evaluate(X, False)
+        np.testing.assert_array_equal(e, e0)
+        np.testing.assert_array_equal(g, g0)
+        assert h is None

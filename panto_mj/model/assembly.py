@@ -176,28 +176,44 @@ class Model:
         return c
 
     @cached_property
+    def _fusable(self):
+        """Per family: an angle spring whose ``evaluate`` is Angle's (evaluated together with the others
+        by :func:`~panto_mj.model.terms.angle_terms`)."""
+        return [isinstance(f, Angle) and type(f).evaluate is Angle.evaluate for f in self.families]
+
+    @cached_property
     def _angles(self):
-        """Families evaluated together by :func:`~panto_mj.model.terms.angle_terms` (angle springs
-        whose ``evaluate`` is Angle's), their stacked quadruples; None with fewer than two."""
-        idx = [i for i, f in enumerate(self.families)
-               if isinstance(f, Angle) and type(f).evaluate is Angle.evaluate]
+        """Indices of the fusable families and their stacked quadruples; None with fewer than two."""
+        idx = [i for i, ok in enumerate(self._fusable) if ok]
         if len(idx) < 2:
             return None
         return idx, np.concatenate([self.families[i].quads for i in idx])
 
     # ---------------------------------------------------------- evaluation
+    def family_terms(self, X, hessian=True, which=None) -> list:
+        """(e, g, H) of the families ``which`` (indices; default all) at point positions X (mm), as each
+        family's ``evaluate`` gives them; the angle families among them share one geometry pass."""
+        fams = self.families
+        if which is None:
+            if self._angles is None:
+                return [f.evaluate(X, hessian) for f in fams]
+            which, (idx, quads) = range(len(fams)), self._angles
+        else:
+            which = list(which)
+            idx = [i for i in which if self._fusable[i]]
+            quads = np.concatenate([fams[i].quads for i in idx]) if len(idx) > 1 else None
+        together = {}
+        if len(idx) > 1:
+            together = dict(zip(idx, angle_terms(X, quads, [(fams[i].rest, fams[i].k, fams[i].law) for i in idx],
+                                                 hessian)))
+        return [together[i] if i in together else fams[i].evaluate(X, hessian) for i in which]
+
     def evaluate(self, q, lam, hessian=True) -> Evaluation:
         """Energy split, residual, reaction and (optionally) tangent at (q, λ)."""
         X = self.positions(q, lam)
         es, gs, hs = [], [], []
         split = {}
-        together = {}
-        if self._angles is not None:           # one geometry pass for every angle family
-            idx, quads = self._angles
-            fams = [self.families[i] for i in idx]
-            together = dict(zip(idx, angle_terms(X, quads, [(f.rest, f.k, f.law) for f in fams], hessian)))
-        for i, f in enumerate(self.families):
-            e, g, h = together[i] if i in together else f.evaluate(X, hessian)
+        for f, (e, g, h) in zip(self.families, self.family_terms(X, hessian)):
             split[f.kind] = split.get(f.kind, 0.0) + float(e.sum())
             es.append(e)
             gs.append(g.ravel())

@@ -283,10 +283,11 @@ def history_jacobian(spec, theta, names, recording, base, rel_step=None):
                     fams[i].set_state(z[i] + p.h * dZ[i][:, j])
                     fams[i].begin_step(Xpj, dt)
             Xpred = p.model.positions(q + p.h * P[:, j], lb)
-            ch = set(p.changed)
+            ch = sorted(set(p.changed))
+            grads = dict(zip(ch, (t[1] for t in p.model.family_terms(Xpred, False, ch))))
             for i in range(nf):
-                if i in ch:
-                    sj, Rj = asm.force(i, fams[i].evaluate(Xpred, False)[1])
+                if i in grads:
+                    sj, Rj = asm.force(i, grads[i])
                     rhs[:, j] += (sj - base_f[i][0]) / p.h
                     Rpre[i, j] = (Rj - base_f[i][1]) / p.h
                 else:
@@ -304,12 +305,15 @@ def history_jacobian(spec, theta, names, recording, base, rel_step=None):
               if len(z[i]) else np.zeros((0, k)) for i in st}
         if last[i_s] == idx:
             R_base = 0.0
+            g_post = dict(zip(post, (t[1] for t in m.family_terms(X, False, post))))
+            g_pert = [dict(zip(post, (t[1] for t in p.model.family_terms(Xj[j], False, post))))
+                      for j, p in enumerate(perts)] if post else []
             for i in range(nf):
-                if i in post:
-                    s_i, R_i = asm.force(i, m.families[i].evaluate(X, False)[1])
+                if i in g_post:
+                    s_i, R_i = asm.force(i, g_post[i])
                     R_base += R_i
                     for j, p in enumerate(perts):
-                        Rj = asm.force(i, p.model.families[i].evaluate(Xj[j], False)[1])[1]
+                        Rj = asm.force(i, g_pert[j][i])[1]
                         dR[i_s, j] += (Rj - R_i) / p.h
                 else:
                     R_base += base_f[i][1]

@@ -135,7 +135,7 @@ class _Assembly:
 
         Raises SensitivityError when X is not an equilibrium or K is singular (``where`` names the point).
         """
-        evs = [f.evaluate(X, True) for f in model.families]
+        evs = model.family_terms(X, True)
         ops = self.operators([e[2] for e in evs])
         solve = _factor(self.total(ops), where)
         forces = [self.force(i, e[1]) for i, e in enumerate(evs)]
