@@ -1,5 +1,6 @@
 """panto-mj diagnose --each: one report per recording and a summary, the same on local processes and dask."""
 import csv
+import json
 import shutil
 from pathlib import Path
 
@@ -22,6 +23,15 @@ def test_each_refuses_a_json_out_and_colliding_names(tmp_path, capsys):
     assert "would collide" in capsys.readouterr().err
 
 
+def _untimed(x):
+    """A report without its wall-clock fields (keys ending in 'seconds'), which differ between runs."""
+    if isinstance(x, dict):
+        return {k: _untimed(v) for k, v in x.items() if not k.endswith("seconds")}
+    if isinstance(x, list):
+        return [_untimed(v) for v in x]
+    return x
+
+
 @pytest.mark.slow
 def test_each_on_dask_equals_local_and_finds_no_missing_physics(tmp_path):
     distributed = pytest.importorskip("distributed")
@@ -30,8 +40,9 @@ def test_each_on_dask_equals_local_and_finds_no_missing_physics(tmp_path):
                                   dashboard_address=":0") as c:
         assert main(["diagnose", "--each", *RECS, "--out", str(tmp_path / "dsk"), "--quiet",
                      "--scheduler", c.scheduler_address]) == 0
-    for name in ("paper_like.json", "paper_like_force_only.json"):
-        assert (tmp_path / "loc" / name).read_text() == (tmp_path / "dsk" / name).read_text()
+    for name in ("paper_like.json", "paper_like_force_only.json"):      # the same, timings aside
+        assert _untimed(json.loads((tmp_path / "loc" / name).read_text())) == \
+            _untimed(json.loads((tmp_path / "dsk" / name).read_text()))
     rows = {d: list(csv.DictReader(open(tmp_path / d / "summary.csv"))) for d in ("loc", "dsk")}
     strip = lambda rs: [{k: v for k, v in r.items() if k not in ("seconds", "report")} for r in rs]
     assert strip(rows["loc"]) == strip(rows["dsk"])

@@ -100,7 +100,8 @@ def test_physics_outside_the_library_is_unexplained_not_forced():
         assert r["removed_fraction"]["R_N"] < 0.5 and "partial" in r["explanation"]
     else:
         assert "left unexplained" in r["explanation"]
-    assert len([c for c in r["candidates"] if c.get("label", "") in r["explanation"]]) <= 3
+    # (candidates skipped without a fit, e.g. rupture on a recording without a force drop, have no label)
+    assert len([c for c in r["candidates"] if c.get("label") and c["label"] in r["explanation"]]) <= 3
 
 
 def test_robustness_few_samples_is_refused_clearly(tmp_path, capsys):
