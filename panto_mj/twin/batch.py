@@ -32,8 +32,8 @@ import mujoco.rollout
 import numpy as np
 
 from .options import MjcfError
-from .quasistatic import Simulator, _affine_guess, _linear_guess
-from .read import Twin, qpos_from_positions, read_twin
+from .quasistatic import Simulator
+from .read import Twin, read_twin
 from .results import SimError, SimOptions
 
 __all__ = ["BatchStatus", "BatchResult", "scaled_twin", "simulate_batch"]
@@ -113,12 +113,7 @@ def _start(sim, hist, lam, u, tangent=None):
         Rg = sim.extrapolate(hist, lam, 2, tangent)
     else:
         sim.restore(hist[0][1])
-        guess = _linear_guess(sim.tw, u) if not np.any(hist[0][1][0]) else None
-        linear = guess is not None
-        if not linear:
-            guess = _affine_guess(sim.tw.lattice, u)
-        sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
-        tangent = sim.d.qpos / lam if linear and lam != 0 else None
+        tangent = sim.first_guess(lam, linear=not np.any(hist[0][1][0]))
     if Rg is not None and np.isfinite(Rg):
         sim.R = float(Rg)
     return u + sim.R / sim.kp, tangent

@@ -290,6 +290,18 @@ class Simulator:
             self.m.eq_data[self.C, 3:6] = sum(wi * st[2] for wi, (_, st) in zip(w, pts))
         return float(sum(wi * st[3] for wi, (_, st) in zip(w, pts)))
 
+    def first_guess(self, lam, linear=True):
+        """Pose the twin for the first load point ``lam`` from rest: the linear response of its model
+        (``linear``; see :func:`_linear_guess`) or, failing that, the affine stretch along the test's
+        travel.  Returns dq/dλ at rest (qpos per unit λ) from the linear response, else None."""
+        u = lam * self.u_max
+        guess = _linear_guess(self.tw, u) if linear else None
+        tangent_ok = guess is not None
+        if not tangent_ok:
+            guess = _affine_guess(self.tw.lattice, u, twin_test(self.tw))
+        self.d.qpos[:] = qpos_from_positions(self.tw, guess)
+        return self.d.qpos / lam if tangent_ok and lam != 0 else None
+
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
         d, m = self.d, self.m
@@ -364,12 +376,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 # first point from the reference pose: the linear response of the twin's model
                 # (quadratic predictor) or an affine stretch along the travel as the guess
                 sim.restore(hist[0][1])
-                guess = _linear_guess(sim.tw, lam * sim.u_max) if options.predictor == "quadratic" else None
-                linear = guess is not None
-                if not linear:
-                    guess = _affine_guess(lat, lam * sim.u_max, twin_test(sim.tw))
-                sim.d.qpos[:] = qpos_from_positions(sim.tw, guess)
-                tangent = sim.d.qpos / lam if linear and lam != 0 else None
+                tangent = sim.first_guess(lam, linear=options.predictor == "quadratic")
             else:
                 sim.restore(hist[-1][1])
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
