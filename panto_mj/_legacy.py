@@ -1,7 +1,7 @@
 """Module paths from before the layered re-layout (0.1), kept importable for user scripts.
 
 ``import panto_mj.mjcf`` (or ``from panto_mj import fit``) gives the module at its
-new home; the table is the README's changelog.  New code imports the new paths.
+new home; the table is in CHANGELOG.md.  New code imports the new paths.
 """
 from __future__ import annotations
 

@@ -212,6 +212,8 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         parameter); otherwise, or when that raises SensitivityError, from
         finite differences of warm-started solves.
 
+    Notes
+    -----
     Floating-point warnings of the forward solves (a trial step at an extreme
     parameter may overflow before the solver reports the failure) are counted,
     not printed: ``FitResult.numerical_warnings`` (kind → count).

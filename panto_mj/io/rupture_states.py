@@ -6,16 +6,16 @@ elements where they are, ``panto-mj simulate`` through rupture also writes
 every point of the model as broken at the end (a split pivot's −45° layer
 has a point of its own), at every row of the curve:
 
-=================  ==============================================================
-``format``         ``"panto-rupture-states/1"``
-``X_mm``           (rows, points, 2) positions, mm
-``lam``            (rows,) load factor (–); ``u_mm`` (rows,) grip travel, mm
-``R_N``            (rows,) reaction, N
-``link_energy_Nmm`` (rows, links) strain energy per lattice link, N·mm
-``tags``           (rows,) 'step', 'before' or 'after' (an event's drop)
-``pairs``          (links, 2) the two points each link joins
-``layers``         (k, 2) main node index (0-based) → its −45° layer point, per split pivot
-=================  ==============================================================
+===================  ==============================================================
+``format``           ``"panto-rupture-states/1"``
+``X_mm``             (rows, points, 2) positions, mm
+``lam``              (rows,) load factor (–); ``u_mm`` (rows,) grip travel, mm
+``R_N``              (rows,) reaction, N
+``link_energy_Nmm``  (rows, links) strain energy per lattice link, N·mm
+``tags``             (rows,) 'step', 'before' or 'after' (an event's drop)
+``pairs``            (links, 2) the two points each link joins
+``layers``           (k, 2) main node index (0-based) → its −45° layer point, per split pivot
+===================  ==============================================================
 
 Which elements are broken at which row is in the events JSON beside it
 (:mod:`panto_mj.solve.rupture_events`).

@@ -35,7 +35,9 @@ def _angle(fam, X):
 class ViscousAngle(Angle):
     """Dashpots on angles.
 
-    Parameters (beyond :class:`~panto_mj.model.terms.Angle`'s)
+    Parameters beyond :class:`~panto_mj.model.terms.Angle`'s:
+
+    Parameters
     ----------
     c : (n,) float
         Viscosity per angle, N·mm·s/rad.
@@ -68,7 +70,9 @@ class ViscousAngle(Angle):
 class PrandtlAngle(Angle):
     """Spring in series with a slider on angles.
 
-    Parameters (beyond :class:`~panto_mj.model.terms.Angle`'s)
+    Parameters beyond :class:`~panto_mj.model.terms.Angle`'s:
+
+    Parameters
     ----------
     x_yield : (n,) float
         Elastic range of the spring before the slider moves, rad.

@@ -81,7 +81,10 @@ class LatticeRenderer:
     vmax : float
         Energy density at the top of the colour scale, N·mm/mm (0 at the bottom).
     style : Style
+        Colours and sizes of the drawing.
 
+    Notes
+    -----
     ``render(X, density)`` returns an (height, width, 3) uint8 image.  The GL
     context is made on entering (or :meth:`open`) and freed on exit (or
     :meth:`close`), also when an error is raised.
