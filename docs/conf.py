@@ -63,6 +63,12 @@ napoleon_google_docstring = False
 napoleon_use_rtype = False
 napoleon_attr_annotations = True
 
+# --- broken cross-references are errors: every reference to a panto_mj name must resolve.
+# Names of other packages (numpy, mujoco, …) and the free-form types of numpydoc fields are not
+# checked: resolving them would need intersphinx inventories from the network.
+nitpicky = True
+nitpick_ignore_regex = [(r"py:.*", r"^(?!panto_mj\.).*")]
+
 # --- executed examples ---
 sphinx_gallery_conf = {
     "examples_dirs": "examples",
@@ -107,6 +113,46 @@ def _escape_bars(app, what, name, obj, options, lines):
         lines[i] = "".join(p if p.startswith("``") else _re.sub(r"(?<!\\)\|", r"\\|", p) for p in parts)
 
 
+# --- a reference by a re-exported path (panto_mj.model.Model, as users import it) resolves to the
+# page where the name is defined (panto_mj.model.assembly.Model); a name that has no entry of its
+# own (an undocumented constant, a private base class) links to its module.  A name that does not
+# exist in the package stays a broken reference, and -W fails the build on it.
+def _import_path(path):
+    import importlib
+    parts = path.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        try:
+            for attr in parts[i:]:
+                obj = getattr(obj, attr)
+        except AttributeError:
+            return None, None
+        return obj, ".".join(parts[:i])
+    return None, None
+
+
+def _resolve_reexport(app, env, node, contnode):
+    if node.get("refdomain") != "py" or not node.get("reftarget", "").startswith("panto_mj."):
+        return None
+    obj, module = _import_path(node["reftarget"])
+    if obj is None:
+        return None
+    domain = env.get_domain("py")
+    where = (node.get("refdoc") or env.docname)
+    real_mod = getattr(obj, "__module__", None)
+    qual = getattr(obj, "__qualname__", None)
+    if real_mod and qual and real_mod.startswith("panto_mj"):
+        hit = domain.resolve_xref(env, where, app.builder, "obj", f"{real_mod}.{qual}", node, contnode)
+        if hit is not None:
+            return hit
+    home = real_mod if (real_mod or "").startswith("panto_mj") and not isinstance(obj, type(sys)) else module
+    return domain.resolve_xref(env, where, app.builder, "mod", home, node, contnode)
+
+
 def setup(app):
     app.connect("builder-inited", _write_cli_help)
     app.connect("autodoc-process-docstring", _escape_bars)
+    app.connect("missing-reference", _resolve_reexport)

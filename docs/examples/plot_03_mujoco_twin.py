@@ -2,7 +2,7 @@
 The MuJoCo twin against the reference solver
 ============================================
 
-:func:`panto_mj.twin.generate` builds the twin of a lattice model with :class:`mujoco.MjSpec`
+:func:`panto_mj.twin.spec.generate` builds the twin of a lattice model with :class:`mujoco.MjSpec`
 (capsule links, hinge stiffness and fixed tendons for bending and pivot torsion, slide joints for
 stretch, a position-driven grip). :func:`panto_mj.twin.quasistatic.simulate` settles it at each
 load point; the reaction is compared with the reference path of the same model.
