@@ -16,18 +16,23 @@ lat = paper_specimen()
 print(lat.describe())
 print(f"link length ℓ = {lat.link_length_mm:.3f} mm, segment length L = {lat.segment_length_mm:.3f} mm")
 
-fig, axes = plt.subplots(1, 2, figsize=(10, 3.2), gridspec_kw={"width_ratios": [1, 1]})
-draw_lattice(axes[0], lat, lat.X0)
+fig, ax = plt.subplots(figsize=(7, 3))
+draw_lattice(ax, lat, lat.X0)
 for k, (x, y) in enumerate(lat.X0[: lat.n_main], start=1):
-    axes[0].annotate(str(k), (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
-axes[0].set_title("paper specimen, 6×1, α = 90° (grips red)", fontsize=10)
+    ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, 4), fontsize=9)
+ax.set_title("paper specimen, 6×1, α = 90°: main nodes numbered, grips red", fontsize=10)
+fig.tight_layout()
+plt.show()
 
 # %%
 # The same numbering on a lattice whose fibers meet at α = 60°: node (i, j) sits at
 # (i·p, j·p·tan(α/2)), the pitch keeps its meaning as the x spacing of node columns.
 lat60 = Lattice(nx=6, ny=2, pitch_mm=13.0, subdivisions=2, fiber_angle_deg=60.0)
 print(lat60.describe())
-draw_lattice(axes[1], lat60, lat60.X0)
-axes[1].set_title("6×2, α = 60°, 2 links per segment", fontsize=10)
+fig, ax = plt.subplots(figsize=(7, 3))
+draw_lattice(ax, lat60, lat60.X0)
+for k, (x, y) in enumerate(lat60.X0[: lat60.n_main], start=1):
+    ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, 4), fontsize=9)
+ax.set_title("6×2, α = 60°, 2 links per segment", fontsize=10)
 fig.tight_layout()
 plt.show()
