@@ -42,7 +42,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "_generated", "recording-format.md", "Thumbs.db", ".DS_Store", "examples/README.txt", "**/GALLERY_HEADER.rst",
+exclude_patterns = ["_build", "_generated", "recording-format.md", "calibration.md", "Thumbs.db", ".DS_Store", "examples/README.txt", "**/GALLERY_HEADER.rst",
                     "auto_examples/*.ipynb", "auto_examples/*.py", "auto_examples/*.zip",
                     "auto_examples/*.json", "auto_examples/*.md5"]
 templates_path = ["_templates"]
