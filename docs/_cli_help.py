@@ -18,14 +18,21 @@ def _subparsers(parser: argparse.ArgumentParser):
 
 def write(path: Path) -> None:
     from panto_mj.cli import build_parser
+    old = os.environ.get("COLUMNS")
     os.environ["COLUMNS"] = "100"               # argparse wraps at this width
-    parser = build_parser()
-    sub = _subparsers(parser)
-    helps = {a.dest: a.help for a in sub._choices_actions}
-    lines = ["| command | what it does |", "|---|---|"]
-    lines += [f"| [`{name}`](#panto-mj-{name}) | {helps.get(name, '')} |" for name in sub.choices]
-    for name, p in sub.choices.items():
-        lines += ["", f"### panto-mj {name}", "", "```text", p.format_help().rstrip(), "```"]
+    try:
+        parser = build_parser()
+        sub = _subparsers(parser)
+        helps = {a.dest: (a.help or "").replace("|", "\\|") for a in sub._choices_actions}
+        lines = ["| command | what it does |", "|---|---|"]
+        lines += [f"| [`{name}`](#panto-mj-{name}) | {helps.get(name, '')} |" for name in sub.choices]
+        for name, p in sub.choices.items():
+            lines += ["", f"### panto-mj {name}", "", "```text", p.format_help().rstrip(), "```"]
+    finally:
+        if old is None:
+            os.environ.pop("COLUMNS", None)
+        else:
+            os.environ["COLUMNS"] = old
     text = "\n".join(lines) + "\n"
     path.parent.mkdir(parents=True, exist_ok=True)
     if not path.exists() or path.read_text() != text:     # unchanged: no rebuild of the page
