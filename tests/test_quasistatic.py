@@ -134,14 +134,20 @@ def test_command_defaults_match_the_library():
 
 def test_a_tall_tension_dominated_lattice_settles_with_heavier_damping():
     """Fibers from grip to grip (ny = nx): the steps lack the tensed links' geometric stiffness, so
-    the run escalates τ (logged per point) and still lands on the reference path."""
+    the plain damped driver escalates τ (logged per point) and still lands on the reference path; the
+    adaptive driver's Anderson mixing supplies that stiffness and lands there in fewer steps."""
     lat = Lattice(2, 2, 10.0, 2)
     model = build_model(lat, BEST, bending="quadratic", u_max=2.0)
     ref = solve_path(model, points=10, method="newton")
-    res = simulate(mjcf.model_to_spec(model), SimOptions(points=10))
+    spec = mjcf.model_to_spec(model)
+    res = simulate(spec, SimOptions(points=10, driver="damped"))
     assert res.ok, res.message
     assert np.max(np.abs(res.R - ref.R[1:])) / ref.R[-1] < 1e-4
     assert max(p.tau_s for p in res.log) > SimOptions.tau_s        # the fallback was used
+    fast = simulate(spec, SimOptions(points=10))
+    assert fast.ok, fast.message
+    assert np.max(np.abs(fast.R - ref.R[1:])) / ref.R[-1] < 1e-4
+    assert fast.steps < res.steps
 
 
 @pytest.mark.slow

@@ -140,8 +140,9 @@ def test_spectrum_dynamics_settle_a_case_the_hand_set_ones_do_not():
     assert res.ok, res.message
     assert np.max(np.abs(res.R - ref.R[1:])) <= 1e-4 * np.max(np.abs(ref.R))
     assert max(p.steps for p in res.log) <= 30
-    # the hand-set dynamics on the same twin: none of the first points settles in twice those steps
-    hand = simulate(tw, SimOptions(points=20, max_steps=60, predictor="secant",
+    # the hand-set dynamics on the same twin, plain damped steps: none of the first points settles in
+    # twice those steps (the adaptive driver, the default, settles them: tests/test_robustness.py)
+    hand = simulate(tw, SimOptions(points=20, max_steps=60, predictor="secant", driver="damped",
                                    lams=tuple(np.linspace(0.05, 0.25, 5))))
     assert not any(p.settled for p in hand.log)
 

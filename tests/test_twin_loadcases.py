@@ -50,13 +50,14 @@ def test_mujoco_matches_the_reference_for_a_point_load_along_a_fiber():
     assert rep.max_R_rel <= 1e-4
 
 
-def _model_residual_at_mujoco_state(connect_compliance):
+def _model_residual_at_mujoco_state(connect_compliance, exact_forces=False):
     """max |∂E/∂q| of the reference model (N) at MuJoCo's settled state of the last point, and max dR/R."""
     from panto_mj.solve.reference import solve_path
     from panto_mj.twin.calibrate import twin_to_model
     from panto_mj.twin.quasistatic import simulate
     model, st = twin_to_model(_twin(ALONG_FIBER, 12.0))
-    sim = simulate(st.twin, SimOptions(points=5, connect_compliance=connect_compliance))
+    sim = simulate(st.twin, SimOptions(points=5, connect_compliance=connect_compliance,
+                                       exact_forces=exact_forces))
     assert sim.ok, sim.message
     ev = model.evaluate(model.displacements(sim.X[-1]), sim.lam[-1], hessian=False)
     ref = solve_path(model, points=5, method="newton")
@@ -73,6 +74,16 @@ def test_stiffer_connects_make_mujocos_settled_state_an_equilibrium_of_the_model
     assert s1 > 3e-5 and e1 > 1e-4                       # the old failure is reproduced
     assert s2 < s1 / 10 and e2 < e1 / 10
     assert s2 < 1e-5 and e2 < 2e-5
+
+
+def test_the_lever_correction_makes_the_settled_state_an_equilibrium_at_any_compliance():
+    """The moved anchor's moment d × f put right on every step (twin/exact.py): even with MuJoCo's own
+    regulariser (compliance 1, anchor shifts ~0.02 mm) the reference residual at MuJoCo's settled state
+    is at the settling tolerance (1e-6 N), > 30× below the uncorrected one."""
+    s0, e0 = _model_residual_at_mujoco_state(1.0)
+    s1, e1 = _model_residual_at_mujoco_state(1.0, exact_forces=True)
+    assert s1 < 2e-6 and s1 < s0 / 30
+    assert e1 < 5e-6
 
 
 def test_connect_compliance_is_checked():

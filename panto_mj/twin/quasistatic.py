@@ -71,6 +71,7 @@ import time
 import mujoco
 import numpy as np
 
+from .exact import Exact
 from .options import apply_dynamics, dof_stiffness, Dynamics
 from .read import qpos_from_positions, read_twin, twin_test, Twin
 from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
@@ -78,6 +79,9 @@ from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
 
 __all__ = ["SimOptions", "SimError", "SimStatus", "PointLog", "SimResult", "simulate", "Simulator",
            "element_energies"]
+
+
+_EQ = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
 
 
 def _step(m, d):
@@ -137,6 +141,19 @@ class Simulator:
         self.grip_q = int(m.jnt_qposadr[m.dof_jntid[tw.grip_dof]])
         self.R = 0.0
         self.post = None               # state reached by the step that confirmed the last settled point
+        # the cosine law and the moved anchors' lever, put right on every step (twin/exact.py)
+        self.exact = Exact(self.tw, C, self.a0) if o.exact_forces else None
+        if self.exact is not None and not self.exact.active:
+            self.exact = None
+
+    def step(self):
+        """One MuJoCo step from the current state, with the exact-force corrections (:mod:`~panto_mj.twin.exact`)."""
+        ex = self.exact
+        if ex is not None:
+            ex.apply(self.d)
+        _step(self.m, self.d)
+        if ex is not None:
+            ex.read_forces(self.d)
 
     # ------------------------------------------------------------------ pieces
     def gaps(self) -> np.ndarray:
@@ -154,17 +171,23 @@ class Simulator:
         n = 3 * len(self.C)
         if not n:
             return
-        if d.nefc >= n and np.all(d.efc_type[:n] == mujoco.mjtConstraint.mjCNSTR_EQUALITY):
+        if d.nefc >= n and np.all(d.efc_type[:n] == _EQ):
             ids = d.efc_id[:n:3]
             # measured: under the discrete integrator a connect settles with
             # efc_pos = −(1 + timeconst/h)²·efc_R·efc_force
             c = (1.0 + m.eq_solref[self.C[0], 0] / m.opt.timestep) ** 2
             w = (c * d.efc_R[:n] * d.efc_force[:n]).reshape(-1, 3)
-            w[:, 2] = 0.0  # planar: the z row carries no force
-            shift = np.zeros((len(self.C), 3))
-            shift[np.searchsorted(self.C, ids)] = w
-            R2 = d.xmat[self.b2].reshape(-1, 3, 3)
-            m.eq_data[self.C, 3:6] = self.a0 + np.einsum("nji,nj->ni", R2, shift)
+            if not np.array_equal(ids, self.C):
+                ww = np.zeros((len(self.C), 3))
+                ww[np.searchsorted(self.C, ids)] = w
+                w = ww
+            # planar: the z row carries no force; body 2 turns about z only (R2ᵀ·w in its frame)
+            xm = d.xmat[self.b2]
+            co, si = xm[:, 0], xm[:, 3]
+            a = self.a0.copy()
+            a[:, 0] += co * w[:, 0] + si * w[:, 1]
+            a[:, 1] += -si * w[:, 0] + co * w[:, 1]
+            m.eq_data[self.C, 3:6] = a
 
     def residual(self) -> float:
         """Static force residual of the state before the last step, N (hinge rows / link length).
@@ -173,7 +196,7 @@ class Simulator:
         position is checked against the target instead, see ``grip_tol_mm``).
         """
         d = self.d
-        r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator) * self.rscale
+        r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator + d.qfrc_applied) * self.rscale
         r[self.tw.grip_dof] = 0.0
         return float(np.max(np.abs(r))) if len(r) else 0.0
 
@@ -216,7 +239,7 @@ class Simulator:
         for n in range(1, (max_steps or o.max_steps) + 1):
             pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
             d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
-            _step(m, d)
+            self.step()
             res = self.residual()            # of the state this step started from
             if not (np.isfinite(res) and np.isfinite(d.qpos).all()):
                 return n, np.inf, "unstable"
@@ -246,6 +269,130 @@ class Simulator:
             if stall and n >= o.stall_steps and res > hist[-o.stall_steps] / o.stall_factor:
                 return n, res, "stalled"
         return n, res, "max_steps"
+
+    # ------------------------------------------------------------------ adaptive settling
+    def _pack(self, qpos, anchors, R):
+        """State vector of the fixed-point iteration, every entry in mm (hinges × link length, R / kp)."""
+        return np.concatenate([qpos / self.rscale, anchors[:, :2].ravel(), [R / self.kp]])
+
+    def _unpack(self, z):
+        d, m = self.d, self.m
+        nq = m.nq
+        d.qpos[:] = z[:nq] * self.rscale
+        d.qvel[:] = 0.0
+        if len(self.C):
+            a = m.eq_data[self.C, 3:6]
+            a[:, :2] = z[nq:nq + 2 * len(self.C)].reshape(-1, 2)
+            m.eq_data[self.C, 3:6] = a
+        self.R = float(z[-1] * self.kp)
+
+    def relax(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None) -> "Relaxation":
+        """Settle the grip at ``u_mm`` (mm) adaptively; returns a :class:`Relaxation`.
+
+        Each MuJoCo step from a state with zero velocity is a damped Newton
+        step of the constrained energy lacking the constraints' geometric
+        stiffness: a fixed-point map z → G(z) whose fixed point is the
+        equilibrium (z: positions, connect anchors, R).  Where plain steps
+        converge slowly (tension-dominated sheets: the missing stiffness of a
+        tensed link turning about its hinge, T·ℓ, is of the order of the
+        bending stiffness) Anderson mixing of the last ``SimOptions.anderson``
+        steps — a multisecant quasi-Newton method on the twin's own residual,
+        one MuJoCo step per iteration — supplies it.  Stagnation (the best
+        residual not halved in ``stall_steps`` steps) or divergence (residual
+        10³× the best) restarts the mixing from the best state with τ ten
+        times larger (heavier damping: shorter, safer steps), up to
+        ``tau_max_s``; a stagnation there ends the point ('stalled').  The step
+        budget is ``max_steps`` (a cap; the point ends earlier on stagnation).
+        """
+        o, m, d = self.opt, self.m, self.d
+        cap = int(max_steps or o.max_steps)
+        depth = int(o.anderson)
+        self.consistent = False
+        if R_guess is not None and np.isfinite(R_guess):
+            self.R = float(R_guess)
+        if m.nq != m.nv:
+            depth = 0                     # quaternions: no linear state space to mix in
+        z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
+        Fh, Gh = [], []
+        best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
+        tau0, restarts, mixed = self.tau, 0, 0
+        res_first = None
+        for n in range(1, cap + 1):
+            if z is not None:
+                self._unpack(z)
+            pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
+            d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
+            self.step()
+            res = self.residual()
+            if res_first is None:
+                res_first = res
+            finite = np.isfinite(res) and np.isfinite(d.qpos).all()
+            R_new = self.reaction() if finite else np.nan
+            grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
+            tol = o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)
+            if finite and res <= tol and grip_ok and n >= o.min_steps:
+                if o.anchor_correction:
+                    self._correct_anchors()
+                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), R_new, d.time)
+                d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
+                if len(self.C):
+                    m.eq_data[self.C, 3:6] = pre[2]
+                self.R = R_new
+                self.consistent = True
+                return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
+            if finite and res < mark / 2:
+                mark, n_best_improved = res, n
+            if finite and res < best:
+                best, best_z = res, (z if z is not None else None)
+            self.R = R_new
+            if o.anchor_correction and finite:
+                self._correct_anchors()
+            diverged = (not finite) or res > 1e3 * best
+            stalled = n - n_best_improved >= o.stall_steps
+            if diverged or stalled:
+                if self.tau * 10 > o.tau_max_s * (1 + 1e-9):
+                    if diverged and not finite:
+                        return Relaxation("unstable", n, np.inf, res_first, tau0, self.tau, restarts, mixed)
+                    if stalled:
+                        self._restore_best(best_z, pre)
+                        return Relaxation("stalled", n, best, res_first, tau0, self.tau, restarts, mixed)
+                else:
+                    self.set_tau(self.tau * 10)
+                restarts += 1
+                Fh, Gh = [], []
+                n_best_improved, mark = n, best
+                if best_z is not None:
+                    z = best_z.copy()
+                    continue
+                z = None
+                d.qpos[:], d.qvel[:] = pre[0], 0.0
+                continue
+            if z is None:
+                continue
+            g = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R)
+            f = g - z
+            Fh.append(f)
+            Gh.append(g)
+            if len(Fh) > depth + 1:
+                Fh.pop(0), Gh.pop(0)
+            if depth and len(Fh) >= 2:
+                dF = np.diff(np.array(Fh), axis=0).T
+                dG = np.diff(np.array(Gh), axis=0).T
+                gamma = np.linalg.lstsq(dF, f, rcond=1e-10)[0]
+                z = g - dG @ gamma
+                mixed += 1
+            else:
+                z = g
+        self._restore_best(best_z, None)
+        return Relaxation("max_steps", cap, best, res_first, tau0, self.tau, restarts, mixed)
+
+    def _restore_best(self, best_z, pre):
+        """Leave the twin in the best state seen (measured by :meth:`measure` afterwards)."""
+        if best_z is not None:
+            self._unpack(best_z)
+        elif pre is not None:
+            self.d.qpos[:], self.d.qvel[:] = pre[0], 0.0
+        self.consistent = False
 
     def secant(self, hist, lam):
         """Start from the secant extrapolation to ``lam`` of the last two settled states in ``hist``
@@ -319,6 +466,8 @@ class Simulator:
         m, d = self.m, self.d
         if not getattr(self, "consistent", False):
             try:
+                if self.exact is not None:
+                    self.exact.apply(d)
                 mujoco.mj_forward(m, d)
             except Exception as exc:
                 raise SimError(f"MuJoCo could not evaluate the state: {exc}") from None
@@ -326,6 +475,9 @@ class Simulator:
         R = self.reaction()
         X = self.tw.positions(d)
         split = element_energies(self.tw, d)
+        if self.exact is not None:
+            for c, e in self.exact.cosine_energy(d.qpos).items():
+                split[c] = split.get(c, 0.0) + e
         g = self.gaps()
         gap = float(np.max(np.hypot(g[:, 0], g[:, 1]))) if len(g) else 0.0
         u = float(d.qpos[self.grip_q] - m.qpos0[self.grip_q])
@@ -365,8 +517,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     bar = _Progress(n) if options.progress else None
     total = 0
     t0 = time.perf_counter()
+    adaptive = options.driver == "adaptive"
     for k, lam in enumerate(lams):
-        steps_k, outcome = 0, None
+        steps_k, outcome, rel = 0, None, None
         while True:
             R_guess = None
             if options.predictor != "none" and len(hist) >= 2:
@@ -379,6 +532,10 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 tangent = sim.first_guess(lam, linear=options.predictor == "quadratic")
             else:
                 sim.restore(hist[-1][1])
+            if adaptive:
+                rel = sim.relax(lam * sim.u_max, R_guess, options.max_steps)
+                steps_k, res, outcome = rel.steps, rel.residual_N, rel.outcome
+                break
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
             steps, res, outcome = sim.settle(lam * sim.u_max, R_guess, max(1, options.max_steps - steps_k),
                                              stall=not at_max)
@@ -392,22 +549,27 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         tau_used = sim.tau
         if outcome == "settled" and steps_k <= options.relax_steps and sim.tau > options.tau_s * (1 + 1e-9):
             sim.set_tau(max(options.tau_s, sim.tau / 10))   # easy point: try lighter damping next
+        extra = {} if rel is None else dict(outcome=rel.outcome, first_residual_N=rel.first_residual_N,
+                                             restarts=rel.restarts, mixed=rel.mixed, tau_start_s=rel.tau_start_s)
         if outcome == "unstable":
             status, message = SimStatus.UNSTABLE, (
                 f"point {k + 1} (λ = {lam:g}): the state became non-finite after {steps_k} steps "
                 f"even with tau_s = {sim.tau:g} s; use more points or a larger tau_max_s")
-            log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False))
+            log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
             break
         settled = outcome == "settled"
         Rk, u, Xk, split, gap, _ = sim.measure()
         R[k], U[k], X[k], G[k] = Rk, u, Xk, gap
         for c in "abs":
             E[c][k] = split.get(c, 0.0)
-        log.append(PointLog(float(lam), u, steps_k, float(res), gap, settled, tau_used))
+        log.append(PointLog(float(lam), u, steps_k, float(res), gap, settled, tau_used, **extra))
         if not settled and status is SimStatus.SETTLED:
             status = SimStatus.NOT_SETTLED
-            message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
-                       f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
+            if adaptive:
+                message = _not_settled_message(sim, k, lam, steps_k, outcome, res, options)
+            else:
+                message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
+                           f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
         post = getattr(sim, "post", None) if settled and options.predictor == "quadratic" else None
         hist.append((float(lam), post if post is not None else sim.save()))
         sim.post = None
@@ -418,6 +580,57 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
+
+
+def _not_settled_message(sim, k, lam, steps, outcome, res, options) -> str:
+    """Why point k did not settle and what would help; says whether the sheet is past a stability limit
+    (the lowest eigenvalue of the tangent of the twin's model at the twin's state, from its metadata)."""
+    head = (f"point {k + 1} (λ = {lam:g}, u = {lam * sim.u_max:.4g} mm) did not settle: {outcome} after "
+            f"{steps} steps, residual {res:.3g} N > tol {options.tol_N:g} N (τ up to {sim.tau:g} s)")
+    lam_min = _lowest_eigenvalue(sim, lam)
+    if lam_min is not None and lam_min < 0:
+        return (head + f"; the tangent stiffness of the sheet has a negative eigenvalue ({lam_min:.3g} N/mm) "
+                f"there: the displacement-controlled path is unstable (a snap or a bifurcation), no "
+                f"quasi-static state to settle into. Every settled point before it is kept; follow the path "
+                f"with the arc-length solver (`panto-mj reference --method riks`), add an imperfection "
+                f"(e.g. `generate --misalignment`) or stop the travel before it")
+    tail = "" if lam_min is None else f" (the sheet is stable there: lowest tangent eigenvalue {lam_min:.3g} N/mm)"
+    return (head + tail + "; use more points (smaller increments), a looser --tol, or a larger --max-steps")
+
+
+def _lowest_eigenvalue(sim, lam):
+    """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None."""
+    from ..model.assembly import Stiffness, build_model
+    import scipy.sparse.linalg as spla
+    meta = sim.tw.meta
+    st = meta.get("stiffness") or {}
+    try:
+        model = build_model(sim.tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
+                            u_max=sim.u_max, bending=meta.get("bending") or "cosine", test=twin_test(sim.tw))
+        X = sim.tw.positions(sim.d)
+        K = model.evaluate(model.displacements(X), float(lam)).K
+        if K.shape[0] <= 400:
+            return float(np.linalg.eigvalsh(K.toarray())[0])
+        return float(spla.eigsh(K, k=1, sigma=-1e-3 * abs(K.diagonal()).max(), which="LM",
+                                return_eigenvectors=False)[0])
+    except Exception:  # noqa: BLE001 - a diagnosis only: without it the message says less
+        return None
+
+
+@dataclasses.dataclass
+class Relaxation:
+    """What :meth:`Simulator.relax` did at one point: outcome ('settled', 'stalled', 'max_steps',
+    'unstable'), MuJoCo steps, final (best) and first residual (N), τ at the start and end (s),
+    restarts (stagnation or divergence: mixing reset, τ × 10) and Anderson-mixed steps."""
+
+    outcome: str
+    steps: int
+    residual_N: float
+    first_residual_N: float
+    tau_start_s: float
+    tau_end_s: float
+    restarts: int
+    mixed: int
 
 
 def _linear_guess(tw, u_mm):

@@ -95,6 +95,20 @@ class SimOptions:
         started from (then one extra forward pass measures it).
     progress : bool
         Print a progress bar on stderr.
+    driver : {'adaptive', 'damped'}
+        'adaptive' (default): :meth:`~panto_mj.twin.quasistatic.Simulator.relax`,
+        damped steps accelerated by Anderson mixing (a quasi-Newton polish on
+        the twin's own residual), restarts with heavier damping on stagnation,
+        a diagnosis when a point cannot settle.  'damped': the plain damped
+        stepping with τ escalation (:meth:`~panto_mj.twin.quasistatic.Simulator.settle`).
+    anderson : int
+        Steps mixed by the adaptive driver (0: plain damped steps).
+    exact_forces : bool
+        Put right on every step the two forces the compiled twin gets slightly
+        wrong (:mod:`panto_mj.twin.exact`): the cosine bending law MuJoCo holds
+        as its x⁴ Taylor polynomial, and the moment of the connect force on
+        the anchor the anchor correction moved.  Then the settled state is an
+        equilibrium of the paper's model (default True).
     twin_dynamics : bool
         Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
         from its spectrum by ``Dynamics(rule='spectrum')``) instead of
@@ -130,11 +144,18 @@ class SimOptions:
     keep_last: bool = False
     progress: bool = False
     twin_dynamics: bool = False
+    exact_forces: bool = True
+    driver: str = "adaptive"
+    anderson: int = 8
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
             raise SimError(f"connect_compliance = {self.connect_compliance!r}: expected a factor 0 < f ≤ 1 "
                            f"on MuJoCo's inverse-mass estimate (default 1e-2; 1 keeps MuJoCo's own)")
+        if self.driver not in ("adaptive", "damped"):
+            raise SimError(f"driver = {self.driver!r}: use 'adaptive' or 'damped'")
+        if not (isinstance(self.anderson, (int, np.integer)) and self.anderson >= 0):
+            raise SimError(f"anderson = {self.anderson!r}: the number of mixed steps must be an integer ≥ 0")
         if self.predictor not in ("quadratic", "secant", "none"):
             raise SimError(f"predictor = {self.predictor!r}: use 'quadratic', 'secant' or 'none'")
         for k in ("timestep_s", "tau_s", "tol_N", "tau_max_s", "grip_tol_mm"):
@@ -165,7 +186,12 @@ class PointLog:
     ``steps`` MuJoCo steps spent (retries included); ``residual_N`` the
     settling criterion at the end (max static force residual, N); ``gap_mm``
     largest distance between copies of a shared point, mm; ``settled``;
-    ``tau_s`` the per-dof time scale used, s.
+    ``tau_s`` the per-dof time scale used, s (at the end of the point).
+    With the adaptive driver also: ``outcome`` ('settled', 'stalled',
+    'max_steps', 'unstable'), ``first_residual_N`` the residual of the
+    predicted state, N; ``restarts`` (stagnation or divergence: Anderson
+    history reset from the best state, τ × 10), ``mixed`` steps taken from an
+    Anderson-mixed state, ``tau_start_s`` τ at the start of the point, s.
     """
 
     lam: float
@@ -175,6 +201,11 @@ class PointLog:
     gap_mm: float
     settled: bool
     tau_s: float = float("nan")
+    outcome: str = ""
+    first_residual_N: float = float("nan")
+    restarts: int = 0
+    mixed: int = 0
+    tau_start_s: float = float("nan")
 
 
 @dataclass
