@@ -95,24 +95,35 @@ def run_cell(test, angle, lat_name, points):
     opts = SimOptions(points=points) if lams is None else SimOptions(lams=lams)
     sim = simulate(tw, opts)
     t_mj, c_mj = time.perf_counter() - t0, time.process_time() - c0
-    n = min(len(sim.R), n_ref)
+    ok = np.array([p.settled for p in sim.log] + [False] * (len(sim.R) - len(sim.log)))
+    n = min(int(np.argmin(ok)) if not ok.all() else len(ok), n_ref)   # the points settled before any failure
+    unstable = sim.status.value == "unstable"
     scale = float(np.max(np.abs(ref.R[1:n + 1])))
     dR = float(np.max(np.abs(sim.R[:n] - ref.R[1:n + 1]))) / scale
     dX = float(np.max(np.abs(sim.main_xy[:n] - ref.main_xy[1:n + 1]))) / abs(umax)
-    steps = np.array([p.steps for p in sim.log])
+    steps = np.array([p.steps for p in sim.log[:max(n, 1)]])
     return {"test": test, "angle": angle, "lattice": lat_name, "dofs": int(model.n), "points": n,
             "u_end_mm": float(ref.lam[n] * umax), "ref_status": ref.status.value,
-            "settled": bool(sim.ok), "status": sim.status.value, "message": sim.message,
+            "settled": bool(sim.ok), "status": sim.status.value, "unstable_at_mm": (float(sim.lam[n] * umax)
+                                                                              if unstable else None), "message": sim.message,
             "steps_median": float(np.median(steps)), "steps_max": int(steps.max()), "steps": int(steps.sum()),
             "R_err": dR, "X_err": dX, "t_ref_s": c_ref, "t_mj_s": c_mj, "ratio": c_mj / c_ref,
             "wall_ref_s": t_ref, "wall_mj_s": t_mj, "wall_ratio": t_mj / t_ref,
             "restarts": int(sum(p.restarts for p in sim.log)), "mixed": int(sum(p.mixed for p in sim.log))}
 
 
+def _settled(r) -> str:
+    if r["settled"]:
+        return "yes"
+    if r["unstable_at_mm"] is not None:
+        return f"unstable at u = {r['unstable_at_mm']:g} mm (detected)"
+    return "NO"
+
+
 def table(rows) -> str:
     head = ["test", "angle", "lattice", "points", "settled", "steps/pt med", "max", "R err/max R",
             "X err/max u", "ref CPU s", "MuJoCo CPU s", "MuJoCo/ref"]
-    cells = [[r["test"], f"{r['angle']}°", r["lattice"], str(r["points"]), "yes" if r["settled"] else "NO",
+    cells = [[r["test"], f"{r['angle']}°", r["lattice"], str(r["points"]), _settled(r),
               f"{r['steps_median']:g}", str(r["steps_max"]), f"{r['R_err']:.1e}", f"{r['X_err']:.1e}",
               f"{r['t_ref_s']:.3f}", f"{r['t_mj_s']:.3f}", f"{r['ratio']:.2f}"] for r in rows]
     lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
@@ -122,6 +133,7 @@ def table(rows) -> str:
 
 def summary(rows) -> str:
     allset = all(r["settled"] for r in rows)
+    nuns = sum(r["unstable_at_mm"] is not None for r in rows)
     med = float(np.median([r["steps_median"] for r in rows]))
     worst_med = max(r["steps_median"] for r in rows)
     err = max(r["R_err"] for r in rows)
@@ -129,7 +141,8 @@ def summary(rows) -> str:
     ratio = max(r["ratio"] for r in rows)
     r20 = [r["ratio"] for r in rows if r["lattice"] == "20x3"]
     out = [f"cells: {len(rows)}; settled: {sum(r['settled'] for r in rows)}/{len(rows)} "
-           f"(target all: {'met' if allset else 'NOT met'})",
+           f"(target all: {'met' if allset else 'NOT met'}); {nuns} stopped at a detected instability "
+           f"(negative tangent eigenvalue: the displacement-controlled path is unstable there)",
            f"median steps per point: median over cells {med:g}, worst cell {worst_med:g} "
            f"(target ≤ 50: {'met' if worst_med <= 50 else 'NOT met'})",
            f"max R error {err:.1e}, max position error {xerr:.1e} (target ≤ 1e-4: "

@@ -315,7 +315,7 @@ class Simulator:
         z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
         Fh, Gh = [], []
         best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
-        tau0, restarts, mixed = self.tau, 0, 0
+        tau0, restarts, mixed, since = self.tau, 0, 0, 0
         res_first = None
         for n in range(1, cap + 1):
             if z is not None:
@@ -350,17 +350,22 @@ class Simulator:
             diverged = (not finite) or res > 1e3 * best
             stalled = n - n_best_improved >= o.stall_steps
             if diverged or stalled:
-                if self.tau * 10 > o.tau_max_s * (1 + 1e-9):
-                    if diverged and not finite:
-                        return Relaxation("unstable", n, np.inf, res_first, tau0, self.tau, restarts, mixed)
-                    if stalled:
-                        self._restore_best(best_z, pre)
-                        return Relaxation("stalled", n, best, res_first, tau0, self.tau, restarts, mixed)
-                else:
-                    self.set_tau(self.tau * 10)
+                # restart the mixing from the best state; heavier damping on divergence or on the
+                # second stagnation in a row (τ changes the connects' regulariser: the residuals
+                # before and after are not comparable, so the best is forgotten, not its state)
                 restarts += 1
+                since += 1
+                at_max = self.tau * 10 > o.tau_max_s * (1 + 1e-9)
+                if (diverged or since >= 2) and not at_max:
+                    self.set_tau(self.tau * 10)
+                    best, mark, since = np.inf, np.inf, 0
+                elif at_max and (stalled and since >= 2 or not finite) or restarts > o.max_restarts:
+                    outcome = "unstable" if not finite else "stalled"
+                    self._restore_best(best_z, pre)
+                    return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
+                                      restarts, mixed)
                 Fh, Gh = [], []
-                n_best_improved, mark = n, best
+                n_best_improved, mark = n, min(mark, best)
                 if best_z is not None:
                     z = best_z.copy()
                     continue
@@ -558,6 +563,20 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
             break
         settled = outcome == "settled"
+        if adaptive and settled and _check_stability(sim, options):
+            lam_min = _lowest_eigenvalue(sim, lam, negative_only=True)
+            if lam_min is not None and lam_min < 0:
+                # the mixing is a root finder: it also converges on a saddle, which damped dynamics would
+                # leave (a snap); the twin stops there rather than follow an unstable branch
+                status, message = SimStatus.UNSTABLE, (
+                    f"point {k + 1} (λ = {lam:g}, u = {lam * sim.u_max:.4g} mm): the state MuJoCo settled "
+                    f"(residual {res:.3g} N) is unstable — the tangent stiffness of the sheet has a negative "
+                    f"eigenvalue ({lam_min:.3g} N/mm): past a bifurcation or limit point the "
+                    f"displacement-controlled path snaps. The {k} points before it are kept. Follow the path "
+                    f"with the arc-length solver (`panto-mj reference --method riks`), add an imperfection "
+                    f"(`generate --misalignment`) or stop the travel before λ = {lam:g}")
+                log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
+                break
         Rk, u, Xk, split, gap, _ = sim.measure()
         R[k], U[k], X[k], G[k] = Rk, u, Xk, gap
         for c in "abs":
@@ -598,22 +617,51 @@ def _not_settled_message(sim, k, lam, steps, outcome, res, options) -> str:
     return (head + tail + "; use more points (smaller increments), a looser --tol, or a larger --max-steps")
 
 
-def _lowest_eigenvalue(sim, lam):
-    """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None."""
+def _check_stability(sim, options) -> bool:
+    """Whether to check a settled point's stability: ``options.stability`` 'always', 'never', or 'auto' —
+    in a compression test or whenever the machine pushes (R < 0, tension positive), where sheets buckle."""
+    if options.stability == "auto":
+        return sim.R < 0 or twin_test(sim.tw).kind == "compression"
+    return options.stability == "always"
+
+
+def _tangent(sim, lam):
+    """Tangent stiffness (N/mm, sparse) of the twin's model (its metadata) at the twin's current state, or None."""
     from ..model.assembly import Stiffness, build_model
-    import scipy.sparse.linalg as spla
-    meta = sim.tw.meta
-    st = meta.get("stiffness") or {}
+    model = getattr(sim, "_diag_model", None)
     try:
-        model = build_model(sim.tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
-                            u_max=sim.u_max, bending=meta.get("bending") or "cosine", test=twin_test(sim.tw))
-        X = sim.tw.positions(sim.d)
-        K = model.evaluate(model.displacements(X), float(lam)).K
+        if model is None:
+            meta = sim.tw.meta
+            st = meta.get("stiffness") or {}
+            model = sim._diag_model = build_model(
+                sim.tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]), u_max=sim.u_max,
+                bending=meta.get("bending") or "cosine", test=twin_test(sim.tw))
+        return model.evaluate(model.displacements(sim.tw.positions(sim.d)), float(lam)).K
+    except (KeyError, TypeError, ValueError, ArithmeticError, IndexError):
+        return None
+
+
+def _lowest_eigenvalue(sim, lam, negative_only=False):
+    """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None.
+
+    ``negative_only``: first count the negative pivots of a symmetric (diagonal-pivot) SuperLU
+    factorisation (Sylvester's inertia; one factorisation) and return +inf when there are none."""
+    import scipy.sparse.linalg as spla
+    K = _tangent(sim, lam)
+    if K is None:
+        return None
+    try:
         if K.shape[0] <= 400:
             return float(np.linalg.eigvalsh(K.toarray())[0])
-        return float(spla.eigsh(K, k=1, sigma=-1e-3 * abs(K.diagonal()).max(), which="LM",
-                                return_eigenvectors=False)[0])
-    except Exception:  # noqa: BLE001 - a diagnosis only: without it the message says less
+        if negative_only:
+            lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                           options={"SymmetricMode": True})
+            if not np.any(lu.U.diagonal() < 0):
+                return float("inf")
+        # the eigenvalues nearest zero (shift-invert): one that crossed zero at a bifurcation is among them
+        return float(np.min(spla.eigsh(K.tocsc(), k=min(4, K.shape[0] - 2), sigma=0.0, which="LM",
+                                       return_eigenvectors=False)))
+    except (RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError, spla.ArpackError):
         return None
 
 

@@ -102,7 +102,17 @@ class SimOptions:
         a diagnosis when a point cannot settle.  'damped': the plain damped
         stepping with τ escalation (:meth:`~panto_mj.twin.quasistatic.Simulator.settle`).
     anderson : int
-        Steps mixed by the adaptive driver (0: plain damped steps).
+        Steps mixed by the adaptive driver (0: plain damped steps).  16: on
+        20×3 pulled along a 30° fiber (R ≈ 12 N) 8 stagnate near 1e-5 N,
+        12 settle the hardest point in 30 steps.
+    stability : {'auto', 'always', 'never'}
+        Check each settled point's stability with the lowest eigenvalue of
+        the tangent of the twin's model at the twin's state (adaptive driver;
+        'auto': when the machine pushes, R·u < 0).  The Anderson mixing finds
+        equilibria whether stable or not; a negative eigenvalue ends the run
+        (UNSTABLE) with the points before it kept.
+    max_restarts : int
+        Restarts (stagnation or divergence) the adaptive driver allows a point.
     exact_forces : bool
         Put right on every step the two forces the compiled twin gets slightly
         wrong (:mod:`panto_mj.twin.exact`): the cosine bending law MuJoCo holds
@@ -146,12 +156,16 @@ class SimOptions:
     twin_dynamics: bool = False
     exact_forces: bool = True
     driver: str = "adaptive"
-    anderson: int = 8
+    anderson: int = 16
+    max_restarts: int = 8
+    stability: str = "auto"
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
             raise SimError(f"connect_compliance = {self.connect_compliance!r}: expected a factor 0 < f ≤ 1 "
                            f"on MuJoCo's inverse-mass estimate (default 1e-2; 1 keeps MuJoCo's own)")
+        if self.stability not in ("auto", "always", "never"):
+            raise SimError(f"stability = {self.stability!r}: use 'auto', 'always' or 'never'")
         if self.driver not in ("adaptive", "damped"):
             raise SimError(f"driver = {self.driver!r}: use 'adaptive' or 'damped'")
         if not (isinstance(self.anderson, (int, np.integer)) and self.anderson >= 0):
