@@ -78,8 +78,8 @@ def test_quadratic_extrapolation_is_exact_on_a_quadratic_path_and_saves_steps():
     np.testing.assert_allclose(sim.d.qpos, path0(0.5)[0], rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(sim.m.eq_data[sim.C, 3:6], path0(0.5)[2], rtol=1e-12, atol=1e-12)
     steps = {}
-    for pred in ("quadratic", "secant"):
-        res, ref, dR, dX = compare(Lattice(20, 3, 13.0, 4), BEST, predictor=pred)
+    for pred in ("quadratic", "secant"):       # with plain damped steps (the Anderson mixing narrows the gap)
+        res, ref, dR, dX = compare(Lattice(20, 3, 13.0, 4), BEST, predictor=pred, driver="damped")
         assert res.ok and dR <= 1e-4 and dX <= 0.01
         steps[pred] = res.steps
     assert steps["quadratic"] < 0.85 * steps["secant"]

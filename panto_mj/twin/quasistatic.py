@@ -214,6 +214,7 @@ class Simulator:
         """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
         apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
         self.tau = float(tau_s)
+        self._pairs = []              # the adaptive driver's secant pairs belong to the old dynamics
         if setconst:
             # mj_setConst runs kinematics at qpos0 in the data it is given: use a scratch one
             if getattr(self, "_scratch", None) is None:
@@ -313,7 +314,9 @@ class Simulator:
         if m.nq != m.nv:
             depth = 0                     # quaternions: no linear state space to mix in
         z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
-        Fh, Gh = [], []
+        pairs = list(getattr(self, "_pairs", [])) if o.anderson_warm else []   # (Δf, Δg) secant pairs
+        last = None                                                            # (f, g) of the last iterate
+        carried, res_prev = len(pairs), np.inf
         best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
         tau0, restarts, mixed, since = self.tau, 0, 0, 0
         res_first = None
@@ -333,6 +336,11 @@ class Simulator:
             if finite and res <= tol and grip_ok and n >= o.min_steps:
                 if o.anchor_correction:
                     self._correct_anchors()
+                if z is not None and depth:
+                    g = self._pack(d.qpos, m.eq_data[self.C, 3:6], R_new)
+                    if last is not None:
+                        pairs.append((g - z - last[0], g - last[1]))
+                    self._pairs = pairs[-depth:]     # the secant pairs carry over to the next point
                 self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), R_new, d.time)
                 d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
                 if len(self.C):
@@ -340,6 +348,11 @@ class Simulator:
                 self.R = R_new
                 self.consistent = True
                 return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
+            if carried and finite and res > res_prev:
+                # the pairs of the point before mislead here: drop those still in the window
+                keep = max(0, len(pairs) - carried)
+                pairs, carried = (pairs[-keep:] if keep else []), 0
+            res_prev = res
             if finite and res < mark / 2:
                 mark, n_best_improved = res, n
             if finite and res < best:
@@ -364,7 +377,7 @@ class Simulator:
                     self._restore_best(best_z, pre)
                     return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
                                       restarts, mixed)
-                Fh, Gh = [], []
+                pairs, last, carried = [], None, 0
                 n_best_improved, mark = n, min(mark, best)
                 if best_z is not None:
                     z = best_z.copy()
@@ -376,13 +389,15 @@ class Simulator:
                 continue
             g = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R)
             f = g - z
-            Fh.append(f)
-            Gh.append(g)
-            if len(Fh) > depth + 1:
-                Fh.pop(0), Gh.pop(0)
-            if depth and len(Fh) >= 2:
-                dF = np.diff(np.array(Fh), axis=0).T
-                dG = np.diff(np.array(Gh), axis=0).T
+            if last is not None:
+                pairs.append((f - last[0], g - last[1]))
+                if len(pairs) > depth:
+                    carried = max(0, carried - (len(pairs) - depth))
+                    del pairs[:-depth]
+            last = (f, g)
+            if depth and pairs:
+                dF = np.array([p[0] for p in pairs]).T
+                dG = np.array([p[1] for p in pairs]).T
                 gamma = np.linalg.lstsq(dF, f, rcond=1e-10)[0]
                 z = g - dG @ gamma
                 mixed += 1

@@ -111,6 +111,9 @@ class SimOptions:
         'auto': when the machine pushes, R·u < 0).  The Anderson mixing finds
         equilibria whether stable or not; a negative eigenvalue ends the run
         (UNSTABLE) with the points before it kept.
+    anderson_warm : bool
+        Start each point's mixing with the secant pairs of the point before
+        (the step map's Jacobian changes little between points).
     max_restarts : int
         Restarts (stagnation or divergence) the adaptive driver allows a point.
     exact_forces : bool
@@ -158,6 +161,7 @@ class SimOptions:
     driver: str = "adaptive"
     anderson: int = 16
     max_restarts: int = 8
+    anderson_warm: bool = True
     stability: str = "auto"
 
     def __post_init__(self):
