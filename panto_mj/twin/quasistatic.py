@@ -396,9 +396,9 @@ class Simulator:
                     del pairs[:-depth]
             last = (f, g)
             if depth and pairs:
-                dF = np.array([p[0] for p in pairs]).T
+                dF = np.array([p[0] for p in pairs])
                 dG = np.array([p[1] for p in pairs]).T
-                gamma = np.linalg.lstsq(dF, f, rcond=1e-10)[0]
+                gamma = _least_squares(dF, f)
                 z = g - dG @ gamma
                 mixed += 1
             else:
@@ -588,7 +588,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                     f"(residual {res:.3g} N) is unstable — the tangent stiffness of the sheet has a negative "
                     f"eigenvalue ({lam_min:.3g} N/mm): past a bifurcation or limit point the "
                     f"displacement-controlled path snaps. The {k} points before it are kept. Follow the path "
-                    f"with the arc-length solver (`panto-mj reference --method riks`), add an imperfection "
+                    f"with the arc-length solver (`panto-mj reference --method riks`), add or enlarge an imperfection "
                     f"(`generate --misalignment`) or stop the travel before λ = {lam:g}")
                 log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
                 break
@@ -626,7 +626,7 @@ def _not_settled_message(sim, k, lam, steps, outcome, res, options) -> str:
         return (head + f"; the tangent stiffness of the sheet has a negative eigenvalue ({lam_min:.3g} N/mm) "
                 f"there: the displacement-controlled path is unstable (a snap or a bifurcation), no "
                 f"quasi-static state to settle into. Every settled point before it is kept; follow the path "
-                f"with the arc-length solver (`panto-mj reference --method riks`), add an imperfection "
+                f"with the arc-length solver (`panto-mj reference --method riks`), add or enlarge an imperfection "
                 f"(e.g. `generate --misalignment`) or stop the travel before it")
     tail = "" if lam_min is None else f" (the sheet is stable there: lowest tangent eigenvalue {lam_min:.3g} N/mm)"
     return (head + tail + "; use more points (smaller increments), a looser --tol, or a larger --max-steps")
@@ -667,7 +667,14 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
         return None
     try:
         if K.shape[0] <= 400:
-            return float(np.linalg.eigvalsh(K.toarray())[0])
+            A = K.toarray()
+            if negative_only:
+                try:
+                    np.linalg.cholesky(A)          # positive definite: no negative eigenvalue
+                    return float("inf")
+                except np.linalg.LinAlgError:
+                    pass
+            return float(np.linalg.eigvalsh(A)[0])
         if negative_only:
             lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                            options={"SymmetricMode": True})
@@ -678,6 +685,16 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
                                        return_eigenvectors=False)))
     except (RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError, spla.ArpackError):
         return None
+
+
+def _least_squares(dF, f):
+    """γ minimising |f − dFᵀγ| (dF: k × N, k ≤ ~16 ≪ N) by the k × k normal equations, truncated where
+    the Gram matrix is singular to 1e-14 of its largest eigenvalue (singular values below 1e-7 of the
+    largest dropped); ~5× cheaper than an SVD of the N × k matrix on 20×3."""
+    G = dF @ dF.T
+    w, V = np.linalg.eigh(G)
+    keep = w > 1e-14 * max(w[-1], 1e-300)
+    return V[:, keep] @ ((V[:, keep].T @ (dF @ f)) / w[keep])
 
 
 @dataclasses.dataclass

@@ -272,10 +272,11 @@ class SimResult:
         """A :class:`panto_mj.io.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
         from .read import twin_test
         test = twin_test(self.twin)
-        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R,
-                              xy=self.main_xy, test=test,
+        k = np.isfinite(self.u_mm)    # a run stopped at an instability: the points measured before it
+        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm[k], self.R[k],
+                              xy=self.main_xy[k], test=test,
                               description=description or "MuJoCo quasi-static simulation (panto_mj)",
-                              extra_columns={"Ea_Nmm": self.Ea, "Eb_Nmm": self.Eb, "Es_Nmm": self.Es})
+                              extra_columns={"Ea_Nmm": self.Ea[k], "Eb_Nmm": self.Eb[k], "Es_Nmm": self.Es[k]})
 
 
 def element_energies(tw: Twin, d: mujoco.MjData) -> dict:
