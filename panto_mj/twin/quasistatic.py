@@ -42,6 +42,30 @@ How it is made fast and exact (each measured on the shipped models):
   from, so the settled state is that one: it is restored and all of the
   step's kinematics and forces belong to it (no extra forward pass).  Each
   point's residual, steps and gap are logged.
+* Adaptive settling (``SimOptions.driver = 'adaptive'``, the default;
+  :meth:`Simulator.relax`).  A step from a state at rest is a damped Newton
+  step lacking the constraints' geometric stiffness (a tensed link turning
+  about its hinge, T·ℓ): a fixed-point map of (positions, connect anchors,
+  R) whose fixed point is the equilibrium.  Plain steps converged slowly or
+  not at all on tension-dominated sheets (α = 60° bias extension from
+  λ = 0.65: 500 steps, residual 7e-5 N), and heavier damping (τ × 10) only
+  crept.  Anderson mixing of the last 16 steps (a multisecant quasi-Newton
+  method on the twin's own residual, one MuJoCo step per iteration, the
+  secant pairs carried from point to point) settles every cell of
+  ``benchmarks/robustness.py`` in a median 3 and at most ~40 steps per
+  point.  Stagnation or divergence restarts the mixing from the best state,
+  with τ × 10 after a second stagnation; the point's log says what was done
+  (``PointLog.outcome``, ``mixed``, ``restarts``, ``tau_start_s``).  The
+  mixing is a root finder: it also converges on a saddle, so in compression
+  each settled point's stability is checked (negative pivots of the
+  tangent of the twin's model at the twin's state) and a negative
+  eigenvalue ends the run (UNSTABLE: a snap or bifurcation; the points
+  before it kept, the message says what would help).  ``'damped'`` keeps the
+  plain stepping with τ escalation (:meth:`Simulator.settle`).
+* Exact forces (:mod:`panto_mj.twin.exact`, ``SimOptions.exact_forces``):
+  the cosine bending law beyond its x⁴ Taylor polynomial and the moment of
+  the moved connect anchors, added as ``qfrc_applied`` on every step, so the
+  settled state is an equilibrium of the paper's model (the 20×3 drift).
 * Predictor (default ``'quadratic'``): each point starts from the quadratic
   (Lagrange) extrapolation in λ of the last three settled states (positions,
   anchors, R) with zero velocity; the first point from the linear response
@@ -287,7 +311,8 @@ class Simulator:
             m.eq_data[self.C, 3:6] = a
         self.R = float(z[-1] * self.kp)
 
-    def relax(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None) -> "Relaxation":
+    def relax(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
+              tol_N: float | None = None) -> "Relaxation":
         """Settle the grip at ``u_mm`` (mm) adaptively; returns a :class:`Relaxation`.
 
         Each MuJoCo step from a state with zero velocity is a damped Newton
@@ -304,6 +329,7 @@ class Simulator:
         times larger (heavier damping: shorter, safer steps), up to
         ``tau_max_s``; a stagnation there ends the point ('stalled').  The step
         budget is ``max_steps`` (a cap; the point ends earlier on stagnation).
+        ``tol_N`` (N) replaces the options' tolerance tol_N + tol_rel·|R|.
         """
         o, m, d = self.opt, self.m, self.d
         cap = int(max_steps or o.max_steps)
@@ -332,7 +358,7 @@ class Simulator:
             finite = np.isfinite(res) and np.isfinite(d.qpos).all()
             R_new = self.reaction() if finite else np.nan
             grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
-            tol = o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)
+            tol = (o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)) if tol_N is None else tol_N
             if finite and res <= tol and grip_ok and n >= o.min_steps:
                 if o.anchor_correction:
                     self._correct_anchors()
@@ -580,6 +606,16 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         settled = outcome == "settled"
         if adaptive and settled and _check_stability(sim, options):
             lam_min = _lowest_eigenvalue(sim, lam, negative_only=True)
+            # near a bifurcation the position error is ≈ residual / λ_min: settle this point to a
+            # tolerance that keeps it below 1e-5·|u_max| (the settled state is the start: a few steps)
+            need = 1e-5 * abs(sim.u_max) * lam_min / 3 if lam_min is not None and lam_min > 0 else np.inf
+            if need < options.tol_N + options.tol_rel * abs(sim.R):
+                rel2 = sim.relax(lam * sim.u_max, sim.R, options.max_steps, tol_N=max(need, 1e-12))
+                steps_k += rel2.steps
+                res = rel2.residual_N if rel2.outcome == "settled" else res
+                extra["mixed"] = extra.get("mixed", 0) + rel2.mixed
+                if rel2.outcome != "settled":       # could not tighten: keep the state as good as it got
+                    sim.consistent = False
             if lam_min is not None and lam_min < 0:
                 # the mixing is a root finder: it also converges on a saddle, which damped dynamics would
                 # leave (a snap); the twin stops there rather than follow an unstable branch
@@ -659,8 +695,9 @@ def _tangent(sim, lam):
 def _lowest_eigenvalue(sim, lam, negative_only=False):
     """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None.
 
-    ``negative_only``: first count the negative pivots of a symmetric (diagonal-pivot) SuperLU
-    factorisation (Sylvester's inertia; one factorisation) and return +inf when there are none."""
+    ``negative_only``: on large tangents first count the negative pivots of a symmetric
+    (diagonal-pivot) SuperLU factorisation (Sylvester's inertia) and, when there are none, estimate
+    λ_min by eight inverse iterations on it (a Rayleigh quotient: an upper bound)."""
     import scipy.sparse.linalg as spla
     K = _tangent(sim, lam)
     if K is None:
@@ -668,18 +705,17 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
     try:
         if K.shape[0] <= 400:
             A = K.toarray()
-            if negative_only:
-                try:
-                    np.linalg.cholesky(A)          # positive definite: no negative eigenvalue
-                    return float("inf")
-                except np.linalg.LinAlgError:
-                    pass
             return float(np.linalg.eigvalsh(A)[0])
         if negative_only:
             lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                            options={"SymmetricMode": True})
             if not np.any(lu.U.diagonal() < 0):
-                return float("inf")
+                # positive definite: λ_min by a few inverse iterations on that factorisation
+                v = np.random.default_rng(0).normal(size=K.shape[0])
+                for _ in range(8):
+                    v = lu.solve(v)
+                    v /= np.linalg.norm(v)
+                return float(v @ (K @ v))
         # the eigenvalues nearest zero (shift-invert): one that crossed zero at a bifurcation is among them
         return float(np.min(spla.eigsh(K.tocsc(), k=min(4, K.shape[0] - 2), sigma=0.0, which="LM",
                                        return_eigenvectors=False)))
