@@ -564,6 +564,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     total = 0
     t0 = time.perf_counter()
     adaptive = options.driver == "adaptive"
+    checks = []                     # stability checks: (λ, lowest tangent eigenvalue N/mm, point index)
     for k, lam in enumerate(lams):
         steps_k, outcome, rel = 0, None, None
         while True:
@@ -605,7 +606,17 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             break
         settled = outcome == "settled"
         if adaptive and settled and _check_stability(sim, options):
-            lam_min = _lowest_eigenvalue(sim, lam, negative_only=True)
+            # λ_min varies smoothly along the path: between checks (at least every 4th point) its linear
+            # extrapolation from the last two is used while it stays above half the last value
+            pred = None
+            if len(checks) >= 2 and k - checks[-1][2] < 4:
+                (l1, e1, _), (l2, e2, _) = checks[-2], checks[-1]
+                pred = e2 + (lam - l2) * (e2 - e1) / (l2 - l1) if l2 != l1 else e2
+                if not (np.isfinite(pred) and pred > 0.5 * e2 > 0):
+                    pred = None
+            lam_min = pred if pred is not None else _lowest_eigenvalue(sim, lam, negative_only=True)
+            if pred is None and lam_min is not None and np.isfinite(lam_min):
+                checks.append((float(lam), float(lam_min), k))
             # near a bifurcation the position error is ≈ residual / λ_min: settle this point to a
             # tolerance that keeps it below 1e-5·|u_max| (the settled state is the start: a few steps)
             need = 1e-5 * abs(sim.u_max) * lam_min / 3 if lam_min is not None and lam_min > 0 else np.inf
