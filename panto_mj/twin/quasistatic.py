@@ -222,7 +222,7 @@ class Simulator:
         d = self.d
         r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator + d.qfrc_applied) * self.rscale
         r[self.tw.grip_dof] = 0.0
-        return float(np.max(np.abs(r))) if len(r) else 0.0
+        return float(np.abs(r).max()) if len(r) else 0.0
 
     def reaction(self) -> float:
         """Reaction on the right grip along x, N (tension positive), from the constraint force."""
@@ -683,7 +683,9 @@ def _check_stability(sim, options) -> bool:
     """Whether to check a settled point's stability: ``options.stability`` 'always', 'never', or 'auto' —
     in a compression test or whenever the machine pushes (R < 0, tension positive), where sheets buckle."""
     if options.stability == "auto":
-        return sim.R < 0 or twin_test(sim.tw).kind == "compression"
+        if getattr(sim, "_compression", None) is None:
+            sim._compression = twin_test(sim.tw).kind == "compression"
+        return sim.R < 0 or sim._compression
     return options.stability == "always"
 
 
