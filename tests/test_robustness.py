@@ -64,7 +64,7 @@ def test_the_issue_reproduction_exits_zero(tmp_path, capsys):
 
 
 def test_a_20x3_point_load_along_a_30_degree_fiber_settles():
-    """R up to 13 N: Anderson mixing of 8 steps stagnated near 1e-5 N at u = 38 mm; 16 settle it."""
+    """R up to 13 N: Anderson mixing of 8 steps stagnated near 1e-5 N at u = 38 mm; 16 or 24 (the default) settle it."""
     lat = Lattice(20, 3, 13.0, 4, fiber_angle_deg=30.0)
     model, ref, sim = _run(lat, LoadCase("point_load", direction_deg=15.0), 40.0)
     assert sim.ok, sim.message

@@ -49,7 +49,7 @@ How it is made fast and exact (each measured on the shipped models):
   R) whose fixed point is the equilibrium.  Plain steps converged slowly or
   not at all on tension-dominated sheets (α = 60° bias extension from
   λ = 0.65: 500 steps, residual 7e-5 N), and heavier damping (τ × 10) only
-  crept.  Anderson mixing of the last 16 steps (a multisecant quasi-Newton
+  crept.  Anderson mixing of the last 24 steps (a multisecant quasi-Newton
   method on the twin's own residual, one MuJoCo step per iteration, the
   secant pairs carried from point to point) settles every cell of
   ``benchmarks/robustness.py`` in a median 3 and at most ~40 steps per

@@ -102,9 +102,10 @@ class SimOptions:
         a diagnosis when a point cannot settle.  'damped': the plain damped
         stepping with τ escalation (:meth:`~panto_mj.twin.quasistatic.Simulator.settle`).
     anderson : int
-        Steps mixed by the adaptive driver (0: plain damped steps).  16: on
-        20×3 pulled along a 30° fiber (R ≈ 12 N) 8 stagnate near 1e-5 N,
-        12 settle the hardest point in 30 steps.
+        Steps mixed by the adaptive driver (0: plain damped steps).  On 20×3
+        pulled along a 30° fiber (R ≈ 12 N) 8 stagnate near 1e-5 N at
+        u = 38 mm; the whole run takes 266 steps with 16, 240 with 24, 242
+        with 32 (bias extension at 30°: 6×1 140/127/126, 20×3 209/194/178).
     stability : {'auto', 'always', 'never'}
         Check each settled point's stability with the lowest eigenvalue of
         the tangent of the twin's model at the twin's state (adaptive driver;
@@ -159,7 +160,7 @@ class SimOptions:
     twin_dynamics: bool = False
     exact_forces: bool = True
     driver: str = "adaptive"
-    anderson: int = 16
+    anderson: int = 24
     max_restarts: int = 8
     anderson_warm: bool = True
     stability: str = "auto"
