@@ -42,6 +42,30 @@ How it is made fast and exact (each measured on the shipped models):
   from, so the settled state is that one: it is restored and all of the
   step's kinematics and forces belong to it (no extra forward pass).  Each
   point's residual, steps and gap are logged.
+* Adaptive settling (``SimOptions.driver = 'adaptive'``, the default;
+  :meth:`Simulator.relax`).  A step from a state at rest is a damped Newton
+  step lacking the constraints' geometric stiffness (a tensed link turning
+  about its hinge, T·ℓ): a fixed-point map of (positions, connect anchors,
+  R) whose fixed point is the equilibrium.  Plain steps converged slowly or
+  not at all on tension-dominated sheets (α = 60° bias extension from
+  λ = 0.65: 500 steps, residual 7e-5 N), and heavier damping (τ × 10) only
+  crept.  Anderson mixing of the last 24 steps (a multisecant quasi-Newton
+  method on the twin's own residual, one MuJoCo step per iteration, the
+  secant pairs carried from point to point) settles every cell of
+  ``benchmarks/robustness.py`` in a median 3 and at most ~40 steps per
+  point.  Stagnation or divergence restarts the mixing from the best state,
+  with τ × 10 after a second stagnation; the point's log says what was done
+  (``PointLog.outcome``, ``mixed``, ``restarts``, ``tau_start_s``).  The
+  mixing is a root finder: it also converges on a saddle, so in compression
+  each settled point's stability is checked (negative pivots of the
+  tangent of the twin's model at the twin's state) and a negative
+  eigenvalue ends the run (UNSTABLE: a snap or bifurcation; the points
+  before it kept, the message says what would help).  ``'damped'`` keeps the
+  plain stepping with τ escalation (:meth:`Simulator.settle`).
+* Exact forces (:mod:`panto_mj.twin.exact`, ``SimOptions.exact_forces``):
+  the cosine bending law beyond its x⁴ Taylor polynomial and the moment of
+  the moved connect anchors, added as ``qfrc_applied`` on every step, so the
+  settled state is an equilibrium of the paper's model (the 20×3 drift).
 * Predictor (default ``'quadratic'``): each point starts from the quadratic
   (Lagrange) extrapolation in λ of the last three settled states (positions,
   anchors, R) with zero velocity; the first point from the linear response
@@ -71,6 +95,7 @@ import time
 import mujoco
 import numpy as np
 
+from .exact import Exact
 from .options import apply_dynamics, dof_stiffness, Dynamics
 from .read import qpos_from_positions, read_twin, twin_test, Twin
 from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
@@ -78,6 +103,9 @@ from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
 
 __all__ = ["SimOptions", "SimError", "SimStatus", "PointLog", "SimResult", "simulate", "Simulator",
            "element_energies"]
+
+
+_EQ = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
 
 
 def _step(m, d):
@@ -137,6 +165,19 @@ class Simulator:
         self.grip_q = int(m.jnt_qposadr[m.dof_jntid[tw.grip_dof]])
         self.R = 0.0
         self.post = None               # state reached by the step that confirmed the last settled point
+        # the cosine law and the moved anchors' lever, put right on every step (twin/exact.py)
+        self.exact = Exact(self.tw, C, self.a0) if o.exact_forces else None
+        if self.exact is not None and not self.exact.active:
+            self.exact = None
+
+    def step(self):
+        """One MuJoCo step from the current state, with the exact-force corrections (:mod:`~panto_mj.twin.exact`)."""
+        ex = self.exact
+        if ex is not None:
+            ex.apply(self.d)
+        _step(self.m, self.d)
+        if ex is not None:
+            ex.read_forces(self.d)
 
     # ------------------------------------------------------------------ pieces
     def gaps(self) -> np.ndarray:
@@ -154,17 +195,23 @@ class Simulator:
         n = 3 * len(self.C)
         if not n:
             return
-        if d.nefc >= n and np.all(d.efc_type[:n] == mujoco.mjtConstraint.mjCNSTR_EQUALITY):
+        if d.nefc >= n and np.all(d.efc_type[:n] == _EQ):
             ids = d.efc_id[:n:3]
             # measured: under the discrete integrator a connect settles with
             # efc_pos = −(1 + timeconst/h)²·efc_R·efc_force
             c = (1.0 + m.eq_solref[self.C[0], 0] / m.opt.timestep) ** 2
             w = (c * d.efc_R[:n] * d.efc_force[:n]).reshape(-1, 3)
-            w[:, 2] = 0.0  # planar: the z row carries no force
-            shift = np.zeros((len(self.C), 3))
-            shift[np.searchsorted(self.C, ids)] = w
-            R2 = d.xmat[self.b2].reshape(-1, 3, 3)
-            m.eq_data[self.C, 3:6] = self.a0 + np.einsum("nji,nj->ni", R2, shift)
+            if not np.array_equal(ids, self.C):
+                ww = np.zeros((len(self.C), 3))
+                ww[np.searchsorted(self.C, ids)] = w
+                w = ww
+            # planar: the z row carries no force; body 2 turns about z only (R2ᵀ·w in its frame)
+            xm = d.xmat[self.b2]
+            co, si = xm[:, 0], xm[:, 3]
+            a = self.a0.copy()
+            a[:, 0] += co * w[:, 0] + si * w[:, 1]
+            a[:, 1] += -si * w[:, 0] + co * w[:, 1]
+            m.eq_data[self.C, 3:6] = a
 
     def residual(self) -> float:
         """Static force residual of the state before the last step, N (hinge rows / link length).
@@ -173,9 +220,9 @@ class Simulator:
         position is checked against the target instead, see ``grip_tol_mm``).
         """
         d = self.d
-        r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator) * self.rscale
+        r = (d.qfrc_spring + d.qfrc_constraint + d.qfrc_actuator + d.qfrc_applied) * self.rscale
         r[self.tw.grip_dof] = 0.0
-        return float(np.max(np.abs(r))) if len(r) else 0.0
+        return float(np.abs(r).max()) if len(r) else 0.0
 
     def reaction(self) -> float:
         """Reaction on the right grip along x, N (tension positive), from the constraint force."""
@@ -191,6 +238,7 @@ class Simulator:
         """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
         apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
         self.tau = float(tau_s)
+        self._pairs = []              # the adaptive driver's secant pairs belong to the old dynamics
         if setconst:
             # mj_setConst runs kinematics at qpos0 in the data it is given: use a scratch one
             if getattr(self, "_scratch", None) is None:
@@ -216,7 +264,7 @@ class Simulator:
         for n in range(1, (max_steps or o.max_steps) + 1):
             pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
             d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
-            _step(m, d)
+            self.step()
             res = self.residual()            # of the state this step started from
             if not (np.isfinite(res) and np.isfinite(d.qpos).all()):
                 return n, np.inf, "unstable"
@@ -246,6 +294,151 @@ class Simulator:
             if stall and n >= o.stall_steps and res > hist[-o.stall_steps] / o.stall_factor:
                 return n, res, "stalled"
         return n, res, "max_steps"
+
+    # ------------------------------------------------------------------ adaptive settling
+    def _pack(self, qpos, anchors, R):
+        """State vector of the fixed-point iteration, every entry in mm (hinges × link length, R / kp)."""
+        return np.concatenate([qpos / self.rscale, anchors[:, :2].ravel(), [R / self.kp]])
+
+    def _unpack(self, z):
+        d, m = self.d, self.m
+        nq = m.nq
+        d.qpos[:] = z[:nq] * self.rscale
+        d.qvel[:] = 0.0
+        if len(self.C):
+            a = m.eq_data[self.C, 3:6]
+            a[:, :2] = z[nq:nq + 2 * len(self.C)].reshape(-1, 2)
+            m.eq_data[self.C, 3:6] = a
+        self.R = float(z[-1] * self.kp)
+
+    def relax(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
+              tol_N: float | None = None) -> "Relaxation":
+        """Settle the grip at ``u_mm`` (mm) adaptively; returns a :class:`Relaxation`.
+
+        Each MuJoCo step from a state with zero velocity is a damped Newton
+        step of the constrained energy lacking the constraints' geometric
+        stiffness: a fixed-point map z → G(z) whose fixed point is the
+        equilibrium (z: positions, connect anchors, R).  Where plain steps
+        converge slowly (tension-dominated sheets: the missing stiffness of a
+        tensed link turning about its hinge, T·ℓ, is of the order of the
+        bending stiffness) Anderson mixing of the last ``SimOptions.anderson``
+        steps — a multisecant quasi-Newton method on the twin's own residual,
+        one MuJoCo step per iteration — supplies it.  Stagnation (the best
+        residual not halved in ``stall_steps`` steps) or divergence (residual
+        10³× the best) restarts the mixing from the best state with τ ten
+        times larger (heavier damping: shorter, safer steps), up to
+        ``tau_max_s``; a stagnation there ends the point ('stalled').  The step
+        budget is ``max_steps`` (a cap; the point ends earlier on stagnation).
+        ``tol_N`` (N) replaces the options' tolerance tol_N + tol_rel·|R|.
+        """
+        o, m, d = self.opt, self.m, self.d
+        cap = int(max_steps or o.max_steps)
+        depth = int(o.anderson)
+        self.consistent = False
+        if R_guess is not None and np.isfinite(R_guess):
+            self.R = float(R_guess)
+        if m.nq != m.nv:
+            depth = 0                     # quaternions: no linear state space to mix in
+        z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
+        pairs = list(getattr(self, "_pairs", [])) if o.anderson_warm else []   # (Δf, Δg) secant pairs
+        last = None                                                            # (f, g) of the last iterate
+        carried, res_prev = len(pairs), np.inf
+        best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
+        tau0, restarts, mixed, since = self.tau, 0, 0, 0
+        res_first = None
+        for n in range(1, cap + 1):
+            if z is not None:
+                self._unpack(z)
+            pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
+            d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
+            self.step()
+            res = self.residual()
+            if res_first is None:
+                res_first = res
+            finite = np.isfinite(res) and np.isfinite(d.qpos).all()
+            R_new = self.reaction() if finite else np.nan
+            grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
+            tol = (o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)) if tol_N is None else tol_N
+            if finite and res <= tol and grip_ok and n >= o.min_steps:
+                if o.anchor_correction:
+                    self._correct_anchors()
+                if z is not None and depth:
+                    g = self._pack(d.qpos, m.eq_data[self.C, 3:6], R_new)
+                    if last is not None:
+                        pairs.append((g - z - last[0], g - last[1]))
+                    self._pairs = pairs[-depth:]     # the secant pairs carry over to the next point
+                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), R_new, d.time)
+                d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
+                if len(self.C):
+                    m.eq_data[self.C, 3:6] = pre[2]
+                self.R = R_new
+                self.consistent = True
+                return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
+            if carried and finite and res > res_prev:
+                # the pairs of the point before mislead here: drop those still in the window
+                keep = max(0, len(pairs) - carried)
+                pairs, carried = (pairs[-keep:] if keep else []), 0
+            res_prev = res
+            if finite and res < mark / 2:
+                mark, n_best_improved = res, n
+            if finite and res < best:
+                best, best_z = res, (z if z is not None else None)
+            self.R = R_new
+            if o.anchor_correction and finite:
+                self._correct_anchors()
+            diverged = (not finite) or res > 1e3 * best
+            stalled = n - n_best_improved >= o.stall_steps
+            if diverged or stalled:
+                # restart the mixing from the best state; heavier damping on divergence or on the
+                # second stagnation in a row (τ changes the connects' regulariser: the residuals
+                # before and after are not comparable, so the best is forgotten, not its state)
+                restarts += 1
+                since += 1
+                at_max = self.tau * 10 > o.tau_max_s * (1 + 1e-9)
+                if (diverged or since >= 2) and not at_max:
+                    self.set_tau(self.tau * 10)
+                    best, mark, since = np.inf, np.inf, 0
+                elif at_max and (stalled and since >= 2 or not finite) or restarts > o.max_restarts:
+                    outcome = "unstable" if not finite else "stalled"
+                    self._restore_best(best_z, pre)
+                    return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
+                                      restarts, mixed)
+                pairs, last, carried = [], None, 0
+                n_best_improved, mark = n, min(mark, best)
+                if best_z is not None:
+                    z = best_z.copy()
+                    continue
+                z = None
+                d.qpos[:], d.qvel[:] = pre[0], 0.0
+                continue
+            if z is None:
+                continue
+            g = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R)
+            f = g - z
+            if last is not None:
+                pairs.append((f - last[0], g - last[1]))
+                if len(pairs) > depth:
+                    carried = max(0, carried - (len(pairs) - depth))
+                    del pairs[:-depth]
+            last = (f, g)
+            if depth and pairs:
+                dF = np.array([p[0] for p in pairs])
+                dG = np.array([p[1] for p in pairs]).T
+                gamma = _least_squares(dF, f)
+                z = g - dG @ gamma
+                mixed += 1
+            else:
+                z = g
+        self._restore_best(best_z, None)
+        return Relaxation("max_steps", cap, best, res_first, tau0, self.tau, restarts, mixed)
+
+    def _restore_best(self, best_z, pre):
+        """Leave the twin in the best state seen (measured by :meth:`measure` afterwards)."""
+        if best_z is not None:
+            self._unpack(best_z)
+        elif pre is not None:
+            self.d.qpos[:], self.d.qvel[:] = pre[0], 0.0
+        self.consistent = False
 
     def secant(self, hist, lam):
         """Start from the secant extrapolation to ``lam`` of the last two settled states in ``hist``
@@ -319,6 +512,8 @@ class Simulator:
         m, d = self.m, self.d
         if not getattr(self, "consistent", False):
             try:
+                if self.exact is not None:
+                    self.exact.apply(d)
                 mujoco.mj_forward(m, d)
             except Exception as exc:
                 raise SimError(f"MuJoCo could not evaluate the state: {exc}") from None
@@ -326,6 +521,9 @@ class Simulator:
         R = self.reaction()
         X = self.tw.positions(d)
         split = element_energies(self.tw, d)
+        if self.exact is not None:
+            for c, e in self.exact.cosine_energy(d.qpos).items():
+                split[c] = split.get(c, 0.0) + e
         g = self.gaps()
         gap = float(np.max(np.hypot(g[:, 0], g[:, 1]))) if len(g) else 0.0
         u = float(d.qpos[self.grip_q] - m.qpos0[self.grip_q])
@@ -365,8 +563,10 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     bar = _Progress(n) if options.progress else None
     total = 0
     t0 = time.perf_counter()
+    adaptive = options.driver == "adaptive"
+    checks = []                     # stability checks: (λ, lowest tangent eigenvalue N/mm, point index)
     for k, lam in enumerate(lams):
-        steps_k, outcome = 0, None
+        steps_k, outcome, rel = 0, None, None
         while True:
             R_guess = None
             if options.predictor != "none" and len(hist) >= 2:
@@ -379,6 +579,10 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 tangent = sim.first_guess(lam, linear=options.predictor == "quadratic")
             else:
                 sim.restore(hist[-1][1])
+            if adaptive:
+                rel = sim.relax(lam * sim.u_max, R_guess, options.max_steps)
+                steps_k, res, outcome = rel.steps, rel.residual_N, rel.outcome
+                break
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
             steps, res, outcome = sim.settle(lam * sim.u_max, R_guess, max(1, options.max_steps - steps_k),
                                              stall=not at_max)
@@ -392,22 +596,61 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         tau_used = sim.tau
         if outcome == "settled" and steps_k <= options.relax_steps and sim.tau > options.tau_s * (1 + 1e-9):
             sim.set_tau(max(options.tau_s, sim.tau / 10))   # easy point: try lighter damping next
+        extra = {} if rel is None else dict(outcome=rel.outcome, first_residual_N=rel.first_residual_N,
+                                             restarts=rel.restarts, mixed=rel.mixed, tau_start_s=rel.tau_start_s)
         if outcome == "unstable":
             status, message = SimStatus.UNSTABLE, (
                 f"point {k + 1} (λ = {lam:g}): the state became non-finite after {steps_k} steps "
                 f"even with tau_s = {sim.tau:g} s; use more points or a larger tau_max_s")
-            log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False))
+            log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
             break
         settled = outcome == "settled"
+        if adaptive and settled and _check_stability(sim, options):
+            # λ_min varies smoothly along the path: between checks (at least every 4th point) its linear
+            # extrapolation from the last two is used while it stays above half the last value
+            pred = None
+            if len(checks) >= 2 and k - checks[-1][2] < 4:
+                (l1, e1, _), (l2, e2, _) = checks[-2], checks[-1]
+                pred = e2 + (lam - l2) * (e2 - e1) / (l2 - l1) if l2 != l1 else e2
+                if not (np.isfinite(pred) and pred > 0.5 * e2 > 0):
+                    pred = None
+            lam_min = pred if pred is not None else _lowest_eigenvalue(sim, lam, negative_only=True)
+            if pred is None and lam_min is not None and np.isfinite(lam_min):
+                checks.append((float(lam), float(lam_min), k))
+            # near a bifurcation the position error is ≈ residual / λ_min: settle this point to a
+            # tolerance that keeps it below 1e-5·|u_max| (the settled state is the start: a few steps)
+            need = 1e-5 * abs(sim.u_max) * lam_min / 3 if lam_min is not None and lam_min > 0 else np.inf
+            if need < options.tol_N + options.tol_rel * abs(sim.R):
+                rel2 = sim.relax(lam * sim.u_max, sim.R, options.max_steps, tol_N=max(need, 1e-12))
+                steps_k += rel2.steps
+                res = rel2.residual_N if rel2.outcome == "settled" else res
+                extra["mixed"] = extra.get("mixed", 0) + rel2.mixed
+                if rel2.outcome != "settled":       # could not tighten: keep the state as good as it got
+                    sim.consistent = False
+            if lam_min is not None and lam_min < 0:
+                # the mixing is a root finder: it also converges on a saddle, which damped dynamics would
+                # leave (a snap); the twin stops there rather than follow an unstable branch
+                status, message = SimStatus.UNSTABLE, (
+                    f"point {k + 1} (λ = {lam:g}, u = {lam * sim.u_max:.4g} mm): the state MuJoCo settled "
+                    f"(residual {res:.3g} N) is unstable — the tangent stiffness of the sheet has a negative "
+                    f"eigenvalue ({lam_min:.3g} N/mm): past a bifurcation or limit point the "
+                    f"displacement-controlled path snaps. The {k} points before it are kept. Follow the path "
+                    f"with the arc-length solver (`panto-mj reference --method riks`), add or enlarge an imperfection "
+                    f"(`generate --misalignment`) or stop the travel before λ = {lam:g}")
+                log.append(PointLog(float(lam), np.nan, steps_k, float(res), np.nan, False, **extra))
+                break
         Rk, u, Xk, split, gap, _ = sim.measure()
         R[k], U[k], X[k], G[k] = Rk, u, Xk, gap
         for c in "abs":
             E[c][k] = split.get(c, 0.0)
-        log.append(PointLog(float(lam), u, steps_k, float(res), gap, settled, tau_used))
+        log.append(PointLog(float(lam), u, steps_k, float(res), gap, settled, tau_used, **extra))
         if not settled and status is SimStatus.SETTLED:
             status = SimStatus.NOT_SETTLED
-            message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
-                       f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
+            if adaptive:
+                message = _not_settled_message(sim, k, lam, steps_k, outcome, res, options)
+            else:
+                message = (f"point {k + 1} (λ = {lam:g}) did not settle in {steps_k} steps ({outcome}: "
+                           f"residual {res:.3g} N > tol {options.tol_N:g} N); raise max_steps or tol_N")
         post = getattr(sim, "post", None) if settled and options.predictor == "quadratic" else None
         hist.append((float(lam), post if post is not None else sim.save()))
         sim.post = None
@@ -418,6 +661,105 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
+
+
+def _not_settled_message(sim, k, lam, steps, outcome, res, options) -> str:
+    """Why point k did not settle and what would help; says whether the sheet is past a stability limit
+    (the lowest eigenvalue of the tangent of the twin's model at the twin's state, from its metadata)."""
+    head = (f"point {k + 1} (λ = {lam:g}, u = {lam * sim.u_max:.4g} mm) did not settle: {outcome} after "
+            f"{steps} steps, residual {res:.3g} N > tol {options.tol_N:g} N (τ up to {sim.tau:g} s)")
+    lam_min = _lowest_eigenvalue(sim, lam)
+    if lam_min is not None and lam_min < 0:
+        return (head + f"; the tangent stiffness of the sheet has a negative eigenvalue ({lam_min:.3g} N/mm) "
+                f"there: the displacement-controlled path is unstable (a snap or a bifurcation), no "
+                f"quasi-static state to settle into. Every settled point before it is kept; follow the path "
+                f"with the arc-length solver (`panto-mj reference --method riks`), add or enlarge an imperfection "
+                f"(e.g. `generate --misalignment`) or stop the travel before it")
+    tail = "" if lam_min is None else f" (the sheet is stable there: lowest tangent eigenvalue {lam_min:.3g} N/mm)"
+    return (head + tail + "; use more points (smaller increments), a looser --tol, or a larger --max-steps")
+
+
+def _check_stability(sim, options) -> bool:
+    """Whether to check a settled point's stability: ``options.stability`` 'always', 'never', or 'auto' —
+    in a compression test or whenever the machine pushes (R < 0, tension positive), where sheets buckle."""
+    if options.stability == "auto":
+        if getattr(sim, "_compression", None) is None:
+            sim._compression = twin_test(sim.tw).kind == "compression"
+        return sim.R < 0 or sim._compression
+    return options.stability == "always"
+
+
+def _tangent(sim, lam):
+    """Tangent stiffness (N/mm, sparse) of the twin's model (its metadata) at the twin's current state, or None."""
+    from ..model.assembly import Stiffness, build_model
+    model = getattr(sim, "_diag_model", None)
+    try:
+        if model is None:
+            meta = sim.tw.meta
+            st = meta.get("stiffness") or {}
+            model = sim._diag_model = build_model(
+                sim.tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]), u_max=sim.u_max,
+                bending=meta.get("bending") or "cosine", test=twin_test(sim.tw))
+        return model.evaluate(model.displacements(sim.tw.positions(sim.d)), float(lam)).K
+    except (KeyError, TypeError, ValueError, ArithmeticError, IndexError):
+        return None
+
+
+def _lowest_eigenvalue(sim, lam, negative_only=False):
+    """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None.
+
+    ``negative_only``: on large tangents first count the negative pivots of a symmetric
+    (diagonal-pivot) SuperLU factorisation (Sylvester's inertia) and, when there are none, estimate
+    λ_min by eight inverse iterations on it (a Rayleigh quotient: an upper bound)."""
+    import scipy.sparse.linalg as spla
+    K = _tangent(sim, lam)
+    if K is None:
+        return None
+    try:
+        if K.shape[0] <= 400:
+            A = K.toarray()
+            return float(np.linalg.eigvalsh(A)[0])
+        if negative_only:
+            lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                           options={"SymmetricMode": True})
+            if not np.any(lu.U.diagonal() < 0):
+                # positive definite: λ_min by a few inverse iterations on that factorisation
+                v = np.random.default_rng(0).normal(size=K.shape[0])
+                for _ in range(8):
+                    v = lu.solve(v)
+                    v /= np.linalg.norm(v)
+                return float(v @ (K @ v))
+        # the eigenvalues nearest zero (shift-invert): one that crossed zero at a bifurcation is among them
+        return float(np.min(spla.eigsh(K.tocsc(), k=min(4, K.shape[0] - 2), sigma=0.0, which="LM",
+                                       return_eigenvectors=False)))
+    except (RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError, spla.ArpackError):
+        return None
+
+
+def _least_squares(dF, f):
+    """γ minimising |f − dFᵀγ| (dF: k × N, k ≤ ~16 ≪ N) by the k × k normal equations, truncated where
+    the Gram matrix is singular to 1e-14 of its largest eigenvalue (singular values below 1e-7 of the
+    largest dropped); ~5× cheaper than an SVD of the N × k matrix on 20×3."""
+    G = dF @ dF.T
+    w, V = np.linalg.eigh(G)
+    keep = w > 1e-14 * max(w[-1], 1e-300)
+    return V[:, keep] @ ((V[:, keep].T @ (dF @ f)) / w[keep])
+
+
+@dataclasses.dataclass
+class Relaxation:
+    """What :meth:`Simulator.relax` did at one point: outcome ('settled', 'stalled', 'max_steps',
+    'unstable'), MuJoCo steps, final (best) and first residual (N), τ at the start and end (s),
+    restarts (stagnation or divergence: mixing reset, τ × 10) and Anderson-mixed steps."""
+
+    outcome: str
+    steps: int
+    residual_N: float
+    first_residual_N: float
+    tau_start_s: float
+    tau_end_s: float
+    restarts: int
+    mixed: int
 
 
 def _linear_guess(tw, u_mm):

@@ -95,6 +95,34 @@ class SimOptions:
         started from (then one extra forward pass measures it).
     progress : bool
         Print a progress bar on stderr.
+    driver : {'adaptive', 'damped'}
+        'adaptive' (default): :meth:`~panto_mj.twin.quasistatic.Simulator.relax`,
+        damped steps accelerated by Anderson mixing (a quasi-Newton polish on
+        the twin's own residual), restarts with heavier damping on stagnation,
+        a diagnosis when a point cannot settle.  'damped': the plain damped
+        stepping with τ escalation (:meth:`~panto_mj.twin.quasistatic.Simulator.settle`).
+    anderson : int
+        Steps mixed by the adaptive driver (0: plain damped steps).  On 20×3
+        pulled along a 30° fiber (R ≈ 12 N) 8 stagnate near 1e-5 N at
+        u = 38 mm; the whole run takes 266 steps with 16, 240 with 24, 242
+        with 32 (bias extension at 30°: 6×1 140/127/126, 20×3 209/194/178).
+    stability : {'auto', 'always', 'never'}
+        Check each settled point's stability with the lowest eigenvalue of
+        the tangent of the twin's model at the twin's state (adaptive driver;
+        'auto': when the machine pushes, R·u < 0).  The Anderson mixing finds
+        equilibria whether stable or not; a negative eigenvalue ends the run
+        (UNSTABLE) with the points before it kept.
+    anderson_warm : bool
+        Start each point's mixing with the secant pairs of the point before
+        (the step map's Jacobian changes little between points).
+    max_restarts : int
+        Restarts (stagnation or divergence) the adaptive driver allows a point.
+    exact_forces : bool
+        Put right on every step the two forces the compiled twin gets slightly
+        wrong (:mod:`panto_mj.twin.exact`): the cosine bending law MuJoCo holds
+        as its x⁴ Taylor polynomial, and the moment of the connect force on
+        the anchor the anchor correction moved.  Then the settled state is an
+        equilibrium of the paper's model (default True).
     twin_dynamics : bool
         Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
         from its spectrum by ``Dynamics(rule='spectrum')``) instead of
@@ -130,11 +158,23 @@ class SimOptions:
     keep_last: bool = False
     progress: bool = False
     twin_dynamics: bool = False
+    exact_forces: bool = True
+    driver: str = "adaptive"
+    anderson: int = 24
+    max_restarts: int = 8
+    anderson_warm: bool = True
+    stability: str = "auto"
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
             raise SimError(f"connect_compliance = {self.connect_compliance!r}: expected a factor 0 < f ≤ 1 "
                            f"on MuJoCo's inverse-mass estimate (default 1e-2; 1 keeps MuJoCo's own)")
+        if self.stability not in ("auto", "always", "never"):
+            raise SimError(f"stability = {self.stability!r}: use 'auto', 'always' or 'never'")
+        if self.driver not in ("adaptive", "damped"):
+            raise SimError(f"driver = {self.driver!r}: use 'adaptive' or 'damped'")
+        if not (isinstance(self.anderson, (int, np.integer)) and self.anderson >= 0):
+            raise SimError(f"anderson = {self.anderson!r}: the number of mixed steps must be an integer ≥ 0")
         if self.predictor not in ("quadratic", "secant", "none"):
             raise SimError(f"predictor = {self.predictor!r}: use 'quadratic', 'secant' or 'none'")
         for k in ("timestep_s", "tau_s", "tol_N", "tau_max_s", "grip_tol_mm"):
@@ -165,7 +205,12 @@ class PointLog:
     ``steps`` MuJoCo steps spent (retries included); ``residual_N`` the
     settling criterion at the end (max static force residual, N); ``gap_mm``
     largest distance between copies of a shared point, mm; ``settled``;
-    ``tau_s`` the per-dof time scale used, s.
+    ``tau_s`` the per-dof time scale used, s (at the end of the point).
+    With the adaptive driver also: ``outcome`` ('settled', 'stalled',
+    'max_steps', 'unstable'), ``first_residual_N`` the residual of the
+    predicted state, N; ``restarts`` (stagnation or divergence: Anderson
+    history reset from the best state, τ × 10), ``mixed`` steps taken from an
+    Anderson-mixed state, ``tau_start_s`` τ at the start of the point, s.
     """
 
     lam: float
@@ -175,6 +220,11 @@ class PointLog:
     gap_mm: float
     settled: bool
     tau_s: float = float("nan")
+    outcome: str = ""
+    first_residual_N: float = float("nan")
+    restarts: int = 0
+    mixed: int = 0
+    tau_start_s: float = float("nan")
 
 
 @dataclass
@@ -223,10 +273,11 @@ class SimResult:
         """A :class:`panto_mj.io.recording.Recording` with energy columns Ea_Nmm, Eb_Nmm, Es_Nmm."""
         from .read import twin_test
         test = twin_test(self.twin)
-        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R,
-                              xy=self.main_xy, test=test,
+        k = np.isfinite(self.u_mm)    # a run stopped at an instability: the points measured before it
+        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm[k], self.R[k],
+                              xy=self.main_xy[k], test=test,
                               description=description or "MuJoCo quasi-static simulation (panto_mj)",
-                              extra_columns={"Ea_Nmm": self.Ea, "Eb_Nmm": self.Eb, "Es_Nmm": self.Es})
+                              extra_columns={"Ea_Nmm": self.Ea[k], "Eb_Nmm": self.Eb[k], "Es_Nmm": self.Es[k]})
 
 
 def element_energies(tw: Twin, d: mujoco.MjData) -> dict:
