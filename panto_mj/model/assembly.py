@@ -104,6 +104,11 @@ class Model:
         (default: point k itself).  A modifier that splits a pivot into two
         layer points sets it to the pair (the format's "midway between the
         two fiber layers").
+    inertia : Inertia, optional
+        Mass of the sheet (μ g/mm, m_p g; :mod:`panto_mj.model.inertia`), set by the
+        dynamics modifier (:func:`panto_mj.model.dynamic.with_dynamics`); None: quasi-static.
+    damping : Damping, optional
+        α (1/s) and β (s) of the sheet (:mod:`panto_mj.model.damping`); None: undamped.
     """
 
     lattice: Lattice
@@ -114,6 +119,8 @@ class Model:
     u_max: float = 12.0
     meta: dict = field(default_factory=dict)
     observe: np.ndarray | None = None
+    inertia: object = None
+    damping: object = None
 
     # ----------------------------------------------------------- structure
     @property
