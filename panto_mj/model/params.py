@@ -83,6 +83,9 @@ class ModelSpec:
         Parameters held at given values (not fitted).
     test : LoadCase
         The test the specimen is put through (bias extension by default).
+    dynamics : Dynamics, optional
+        Mass and damping (:mod:`panto_mj.model.dynamic`): adds ``alpha`` (1/s) and
+        ``beta`` (s) to the parameters and is applied after the effects; None: quasi-static.
     """
 
     lattice: Lattice
@@ -91,6 +94,7 @@ class ModelSpec:
     bending: str = "cosine"
     fixed: dict = field(default_factory=dict)
     test: LoadCase = BIAS
+    dynamics: object = None
 
     @property
     def params(self) -> tuple:
@@ -98,6 +102,8 @@ class ModelSpec:
         out = list(BASE_PARAMS)
         for e in self.effects:
             out.extend(e.params)
+        if self.dynamics is not None:
+            out.extend(self.dynamics.params)
         names = [p.name for p in out]
         if len(set(names)) != len(names):
             raise InputError(f"two effects share a parameter name: {names}")
@@ -123,4 +129,6 @@ class ModelSpec:
         for e in self.effects:
             model = e.apply(model, th)
             model.meta["effects"] = model.meta.get("effects", []) + [e.name]
+        if self.dynamics is not None:
+            model = self.dynamics.apply(model, th)
         return model
