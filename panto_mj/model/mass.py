@@ -92,7 +92,8 @@ def mass_matrix(model, inertia: Inertia | None = None, pivots=None) -> MassMatri
         μ (g/mm) and m_p (g); default the model's own (``model.inertia``, set by
         :func:`panto_mj.model.dynamic.with_dynamics`).
     pivots : array of int, optional
-        Points that carry m_p (default: the lattice's pivots, through ``model.observe``).
+        Points that carry m_p (default: ``model.meta['mass_points']`` when a hand-built model sets
+        it, else the lattice's pivots, through ``model.observe``).
         Points all of whose coordinates are prescribed are skipped either way.
     """
     inertia = inertia if inertia is not None else getattr(model, "inertia", None)
@@ -116,6 +117,8 @@ def mass_matrix(model, inertia: Inertia | None = None, pivots=None) -> MassMatri
             cols += [ci, cj, cj, ci]
             vals += [2 * m6, 2 * m6, m6, m6]                             # (μℓ₀/6)·[[2, 1], [1, 2]]
     total = float(sum(inertia.mu_t_per_mm * np.sum(f.rest) for f in axial))
+    if pivots is None and model.meta.get("mass_points") is not None:
+        pivots = model.meta["mass_points"]
     if pivots is None:
         piv = np.asarray(model.lattice.pivots, int)
         carriers = ([(p, 1.0) for p in piv] if model.observe is None else

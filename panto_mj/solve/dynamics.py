@@ -237,7 +237,7 @@ def _factor(J):
 
 
 def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int = 1,
-                  opts: NewtonOptions | None = None) -> DynamicResult:
+                  opts: NewtonOptions | None = None, q0=None, v0=None) -> DynamicResult:
     """Integrate the model's motion under the grip motion ``motion`` (see the module docstring).
 
     Parameters
@@ -253,6 +253,9 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
         Steps per table interval when ``dt`` is not given (default 1).
     opts : NewtonOptions, optional
         ``ftol`` (N) on the step residual, ``xtol`` (mm) on the correction, ``max_iter``.
+    q0, v0 : array (n_dofs,), optional
+        Initial free displacements (mm) and velocities (mm/s) instead of the quasi-static start
+        (e.g. a free vibration from a deflected state).
 
     Returns
     -------
@@ -285,14 +288,23 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
     # ---- initial state
     u0, ud0, udd0 = float(motion.u(tt[0])), float(motion.v(tt[0])), float(motion.acc(tt[0]))
     q = np.zeros(m.n)
-    if u0 != 0.0:
+    if q0 is not None:
+        q = np.array(q0, float)
+        if q.shape != (m.n,) or not np.all(np.isfinite(q)):
+            raise InputError(f"q0 must be {m.n} finite displacements (mm); got shape {q.shape}")
+    elif u0 != 0.0:
         r = newton(m, q, u0 / umax, opts)
         if r.status is not Status.CONVERGED:
             raise DynamicError(f"no equilibrium at the motion's start u = {u0:g} mm: {r.status.value}")
         q = r.u
     ev = m.evaluate(q, u0 / umax)
     from .solvers import factorize
-    v = -factorize(ev.K)(ev.dsdl) * (ud0 / umax) if ud0 != 0.0 else np.zeros(m.n)
+    if v0 is not None:
+        v = np.array(v0, float)
+        if v.shape != (m.n,) or not np.all(np.isfinite(v)):
+            raise InputError(f"v0 must be {m.n} finite velocities (mm/s); got shape {v.shape}")
+    else:
+        v = -factorize(ev.K)(ev.dsdl) * (ud0 / umax) if ud0 != 0.0 else np.zeros(m.n)
     X = m.positions(q, u0 / umax)
     xd = S.full_velocity(v, ud0)
     fb, _, _ = S.damping_forces(X, xd, False)
