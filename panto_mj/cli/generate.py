@@ -6,6 +6,7 @@ from pathlib import Path
 from ._common import UserError
 from ..model.lattice import Lattice
 from ._common import add_lattice_args, add_stiffness_args, add_test_args, test_from_args
+from ._dynamic import add_mass_args, dynamic_from_args
 
 # panto_mj.twin imports MuJoCo: load it only when the command runs, so that the
 # other commands (and `panto-mj --help`) work even where MuJoCo cannot start
@@ -44,6 +45,7 @@ def add_arguments(p):
     p.add_argument("--scene", action="store_true",
                    help="also write scene.xml (light, camera, includes the model) next to the model")
     p.add_argument("-o", "--out", required=True, help="MJCF file to write, e.g. model.xml")
+    add_mass_args(p)
 
 
 def run(args) -> int:
@@ -67,13 +69,24 @@ def run(args) -> int:
             raise UserError(f"--{k} {v}: stiffness must be > 0 ({'N/mm' if k == 'a' else 'N·mm'})")
     if not 0 < args.rho < 1:
         raise UserError(f"--rho {args.rho}: the contraction per step must be between 0 and 1")
-    spec = generate(lat, args.a, args.b, args.s, u_max=u_max, bending=args.bending, layout=args.layout, test=test,
-                    visual=VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap),
-                    dynamics=Dynamics(rule=args.dynamics, rho=args.rho))
+    visual = VisualOptions(beam_mm=args.beam, layer_gap_mm=args.layer_gap)
+    dyn = dynamic_from_args(args)
+    if dyn is None:
+        spec = generate(lat, args.a, args.b, args.s, u_max=u_max, bending=args.bending, layout=args.layout,
+                        test=test, visual=visual, dynamics=Dynamics(rule=args.dynamics, rho=args.rho))
+    else:                      # a twin with mass and damping (issue 20)
+        from ..model.assembly import Stiffness, build_model
+        from ..twin.inertia import dynamic_spec
+        model = build_model(lat, Stiffness(args.a, args.b, args.s), u_max=u_max, bending=args.bending, test=test)
+        spec = dynamic_spec(model, *dyn, axial=args.axial_mass, layout=args.layout, visual=visual,
+                            integrator=args.integrator)
     write_model(spec, out)
     what = "" if test.kind == "bias_extension" else f"; test {test.label()}"
     print(f"{test.lattice(lat).describe()}{what}\na = {args.a:g} N/mm, b = {args.b:g} N·mm, s = {args.s:g} N·mm "
           f"({args.bending} bending), layout {args.layout}")
+    if dyn is not None:
+        print(f"dynamic: μ = {dyn[0].line_density_g_per_mm:g} g/mm, m_p = {dyn[0].pivot_mass_g:g} g, "
+              f"α = {dyn[1].alpha:g} 1/s, β = {dyn[1].beta:g} s ({args.axial_mass} mass, {args.integrator})")
     print(f"wrote {out}")
     if args.scene:
         sc = write_scene(out, out.with_name("scene.xml"), lat)

@@ -6,6 +6,7 @@ from pathlib import Path
 from ._common import UserError
 from ..io.recording import write_recording
 from ._common import add_rupture_args, print_table, rupture_criteria_from_args
+from ._dynamic import add_dynamic_args, run_dynamic
 
 # defaults of panto_mj.twin.quasistatic.SimOptions (not imported here: it loads MuJoCo)
 TOL_N, MAX_STEPS, TAU_S = 1e-6, 500, 3e-5
@@ -45,9 +46,12 @@ def add_arguments(p):
                                                 "(with rupture also NAME.events.csv, NAME.events.json)")
     p.add_argument("--plot", help="PNG of the sawtooth R-u with the events marked (rupture runs)")
     add_rupture_args(p)
+    add_dynamic_args(p)
 
 
 def run(args) -> int:
+    if args.dynamic:
+        return run_dynamic(args)
     from ..twin.read import read_twin
     from ..twin.quasistatic import SimOptions, SimStatus, simulate
     if args.points < 1:

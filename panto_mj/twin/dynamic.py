@@ -40,7 +40,8 @@ error of semi-implicit Euler is ≈ (ωh)²/24 per radian of a mode ω.
 **Energies** (N·mm): kinetic ½q̇ᵀMq̇ (the grip's armature excluded), stored
 ``mj_energyPos`` (the springs), dissipated ∫(Σ c·ẋ² of the joint and tendon
 dampers + α·q̇ᵀMq̇) dt and the grip's work ∫R·u̇ dt, both by the trapezoidal
-rule over the steps; ``balance`` = work − kinetic − stored − dissipated.
+rule over the steps; ``balance`` = work − Δkinetic − Δstored − dissipated (changes since
+the start, which may move: a harmonic motion starts with the grip's speed).
 
 **Initial state** as in the reference (:func:`panto_mj.solve.dynamics.solve_dynamic`):
 at rest relative to the grip's quasi-static motion — the linear quasi-static
@@ -63,7 +64,7 @@ from .read import Twin, qpos_from_positions, read_twin
 from .spectrum import twin_stiffness
 
 __all__ = ["DynTwinOptions", "DynTwinStatus", "DynTwinResult", "DynTwinError", "simulate_dynamic",
-           "omega_max", "choose_timestep", "DynamicTwin"]
+           "omega_max", "choose_timestep", "DynamicTwin", "twin_modes"]
 
 _STABILITY = {"euler": 2.0, "implicitfast": 2.0, "implicit": 2.0, "rk4": 2.8, "discrete": math.inf}
 _NAMES = {int(mujoco.mjtIntegrator.mjINT_EULER): "euler", int(mujoco.mjtIntegrator.mjINT_RK4): "rk4",
@@ -92,23 +93,27 @@ class DynTwinOptions:
     timestep_s : float, optional
         Largest step, s; default from the spectrum (``courant``·s/ω_max, s the integrator's stability limit).
     courant : float
-        Fraction of the stability limit (0 < c < 1).
+        Fraction of the stability limit (0 < c < 1).  0.4: R(t) of the specimen and 20×3 within 1e-3
+        of max |R| of the Newmark reference on ramp-and-hold and harmonic motions (0.9: about 4e-3).
     accuracy_omega : float, optional
         Highest angular frequency (rad/s) to follow accurately: also h ≤ 0.1/accuracy_omega.
     grip_mass_ratio : float
         Armature of the grip slide over the sheet's mass (the crosshead; ≫ 1).
     constraint_timeconst_steps : float
         ``solref`` time constant of the connects and joint equalities, in steps (≥ 2, MuJoCo's safe minimum).
+    constraint_compliance : float
+        Factor (0 < f ≤ 1) on MuJoCo's inverse-weight estimates that set the constraints' regulariser.
     alpha : float, optional
         Mass-proportional damping α, 1/s; default the file's.
     """
 
     integrator: str | None = None
     timestep_s: float | None = None
-    courant: float = 0.9
+    courant: float = 0.4
     accuracy_omega: float | None = None
     grip_mass_ratio: float = 1e6
     constraint_timeconst_steps: float = 2.0
+    constraint_compliance: float = 1e-6
     alpha: float | None = None
 
     def __post_init__(self):
@@ -125,6 +130,8 @@ class DynTwinOptions:
                                f"must be much heavier than the sheet)")
         if not self.constraint_timeconst_steps > 0:
             raise DynTwinError(f"constraint_timeconst_steps = {self.constraint_timeconst_steps!r}: must be > 0")
+        if not 0 < self.constraint_compliance <= 1:
+            raise DynTwinError(f"constraint_compliance = {self.constraint_compliance!r}: must be in (0, 1]")
         if self.alpha is not None and not (np.isfinite(self.alpha) and self.alpha >= 0):
             raise DynTwinError(f"alpha = {self.alpha!r}: must be a finite number ≥ 0 (1/s)")
 
@@ -158,7 +165,8 @@ class DynTwinResult:
 
     @property
     def balance(self) -> np.ndarray:
-        return self.work - self.kinetic - self.stored - self.dissipated
+        """W − (T − T₀) − (V − V₀) − D, N·mm: zero up to the integration error (T₀, V₀ the start's energies)."""
+        return self.work - (self.kinetic - self.kinetic[0]) - (self.stored - self.stored[0]) - self.dissipated
 
     @property
     def ok(self) -> bool:
@@ -295,6 +303,11 @@ class DynamicTwin:
         self._set_h(self.h_max)
         self.d = mujoco.MjData(m)
         mujoco.mj_setConst(m, self.d)            # the armature changed the constants
+        # constraint regulariser R ∝ MuJoCo's inverse-weight estimates: scaled down so the connects and
+        # midpoint equalities are hard to within that factor (R/A leaks a fraction of the unconstrained
+        # acceleration into the constraint, which its reference damping then dissipates)
+        m.body_invweight0[:] *= o.constraint_compliance
+        m.dof_invweight0[:] *= o.constraint_compliance
         jeq = np.flatnonzero(m.eq_type == mujoco.mjtEq.mjEQ_JOINT)
         self.mid_q = m.jnt_qposadr[m.eq_obj1id[jeq]]
         self.mid_v = m.jnt_dofadr[m.eq_obj1id[jeq]]
@@ -302,6 +315,7 @@ class DynamicTwin:
         self.str_v = m.jnt_dofadr[m.eq_obj2id[jeq]]
         self.mid_c = m.eq_data[jeq, 1].copy()
         self.tdamp = m.tendon_damping.copy()
+        self.Jt = _fixed_tendon_jacobian(m) if np.any(self.tdamp) else None
         self.jdamp = m.dof_damping.copy()
         self.jdamp[g] = 0.0
 
@@ -327,16 +341,65 @@ class DynamicTwin:
             v[self.mid_v] = self.mid_c * v[self.str_v]
             d.qvel[:] = v
 
-    def kinetic_sheet(self, Mv):
-        v = self.d.qvel
+    def alpha_force(self, Mv, v):
+        """−α·M(q)·q̇ (N, N·mm) from ``Mv`` = M·v (``mj_mulM``), the grip's crosshead armature taken out."""
+        f = -self.alpha * Mv
+        f[self.g] += self.alpha * self.A_g * float(v[self.g])
+        return f
+
+    def kinetic_sheet(self, Mv, v):
+        """½vᵀMv of the sheet (the crosshead's armature taken out), N·mm; ``Mv`` = M·v."""
         return 0.5 * float(v @ Mv) - 0.5 * self.A_g * float(v[self.g]) ** 2
 
-    def dissipation_power(self, Mv):
-        d = self.d
-        p = float(np.sum(self.jdamp * d.qvel ** 2)) + float(np.sum(self.tdamp * d.ten_velocity ** 2))
-        if self.alpha:
-            p += self.alpha * 2.0 * self.kinetic_sheet(Mv)
-        return p
+    def dissipation_power(self, T, v):
+        """Σ c·ẋ² of the joint and tendon dampers + α·vᵀMv (2α times the kinetic energy ``T``), N·mm/s."""
+        p = float(np.sum(self.jdamp * v * v))
+        if self.Jt is not None:
+            tv = self.Jt @ v
+            p += float(np.sum(self.tdamp * tv * tv))
+        return p + 2.0 * self.alpha * T
+
+
+def _fixed_tendon_jacobian(m):
+    """(ntendon, nv) sparse: the length rates of the fixed tendons per qvel (constant coefficients)."""
+    import scipy.sparse as sp
+    rows, cols, vals = [], [], []
+    for t in range(m.ntendon):
+        a, n = m.tendon_adr[t], m.tendon_num[t]
+        for w in range(a, a + n):
+            if m.wrap_type[w] != mujoco.mjtWrap.mjWRAP_JOINT:
+                raise DynTwinError(f"tendon {t} is not a fixed tendon; the twin's tendons are fixed")
+            rows.append(t)
+            cols.append(int(m.jnt_dofadr[m.wrap_objid[w]]))
+            vals.append(float(m.wrap_prm[w]))
+    return sp.csr_matrix((vals, (rows, cols)), shape=(m.ntendon, m.nv))
+
+
+def twin_modes(m: mujoco.MjModel, count: int = 10, grip_dof: int | None = None):
+    """(frequencies Hz, shapes in qvel space) of the twin's ``count`` lowest modes at its reference pose.
+
+    K φ = ω² M φ on the velocities the constraints allow (null space of the connects' and joint
+    equalities' Jacobian, grip held): M MuJoCo's compiled mass matrix (``mj_fullM``), K the joint,
+    tendon stiffness (:func:`~panto_mj.twin.spectrum.twin_stiffness`).  Dense: for models up to a
+    few thousand dofs.
+    """
+    import scipy.linalg as sla
+    d = mujoco.MjData(m)
+    d.qpos[:] = m.qpos0
+    mujoco.mj_forward(m, d)
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)
+    K, _kd, J = twin_stiffness(m)
+    A = J.toarray()
+    if grip_dof is not None:
+        e = np.zeros((1, m.nv))
+        e[0, grip_dof] = 1.0
+        A = np.vstack([A, e])
+    N = sla.null_space(A) if len(A) else np.eye(m.nv)
+    Kr = N.T @ (K @ N)
+    Mr = N.T @ M @ N
+    w, V = sla.eigh(0.5 * (Kr + Kr.T), 0.5 * (Mr + Mr.T), subset_by_index=[0, count - 1])
+    return np.sqrt(np.abs(w)) / (2 * np.pi), (N @ V).T
 
 
 def _initial_velocity_field(tw: Twin, ud0: float):
@@ -348,8 +411,12 @@ def _initial_velocity_field(tw: Twin, ud0: float):
     return (X1 - tw.lattice.X0) * ud0
 
 
-def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOptions(), **overrides) -> DynTwinResult:
+def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOptions(), initial=None,
+                     **overrides) -> DynTwinResult:
     """Dynamic MuJoCo run of a twin with mass under the grip motion ``motion`` (module docstring).
+
+    ``initial``: optional (X, V), point positions (n_points, 2) mm and velocities mm/s of the start
+    (e.g. a free vibration from a deflected state) instead of the quasi-static start from rest.
 
     Returns a :class:`DynTwinResult` at ``motion.t_s``; status UNSTABLE (rows up to the failure kept as NaN
     after it) when the state becomes non-finite.
@@ -370,9 +437,14 @@ def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOp
     out = {k: np.full(n, np.nan) for k in ("R", "U", "W", "T", "V", "D")}
     xy = np.full((n, lat.n_main, 2), np.nan)
     Xall = np.full((n, lat.n_nodes, 2), np.nan)
-    ud0 = float(motion.v(tt[0]))
-    V0 = _initial_velocity_field(tw, ud0) if ud0 != 0 else None
-    sim.pose(lat.X0, V0)
+    if initial is not None:
+        X_0, V_0 = (np.asarray(a, float) if a is not None else None for a in initial)
+        if X_0.shape != lat.X0.shape or (V_0 is not None and V_0.shape != lat.X0.shape):
+            raise DynTwinError(f"initial state: positions and velocities must have shape {lat.X0.shape} (mm, mm/s)")
+        sim.pose(X_0, V_0)
+    else:
+        ud0 = float(motion.v(tt[0]))
+        sim.pose(lat.X0, _initial_velocity_field(tw, ud0) if ud0 != 0 else None)
     # semi-implicit Euler (euler, implicitfast, implicit) is the leapfrog scheme with velocities at
     # half steps: v_{n+1/2} = v_{n-1/2} + h·a(q_n), q_{n+1} = q_n + h·v_{n+1/2}; the grip's velocity is
     # set at t_n − h/2 so that its position lands on u(t_{n+1}) to O(h³) (second order); RK4 and
@@ -400,24 +472,28 @@ def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOp
     Us_all = motion.v(ts_all - stagger * h_all) if stagger else Ud_all
     damped = bool(np.any(sim.jdamp) or np.any(sim.tdamp) or alpha)
 
+    v_old = None                 # the previous step's starting velocities (leapfrog: v_{n-3/2})
+    Mb = np.zeros(m.nv)
+
     def start(i):
         """Grip state at step i, position/velocity stages, α force; returns (u, u̇, F, the grip velocity set)."""
         u, v, a, vs = float(U_all[i]), float(Ud_all[i]), float(Udd_all[i]), float(Us_all[i])
         d.qpos[gq] = q0g + u
         d.qvel[g] = vs
         mujoco.mj_step1(m, d)
-        mujoco.mj_mulM(m, d, Mv, d.qvel)
         F = sim.A_g * a + R_prev
-        d.qfrc_applied[:] = 0.0
         if alpha:
-            d.qfrc_applied[:] = -alpha * Mv
-            d.qfrc_applied[g] += alpha * sim.A_g * vs      # the crosshead is not the sheet
+            # α·M·q̇ at the step's time: the leapfrog's v_{n-1/2} extrapolated by half a step (second order)
+            ve = d.qvel if (v_old is None or not stagger) else d.qvel + 0.5 * (d.qvel - v_old)
+            mujoco.mj_mulM(m, d, Mv, ve)
+            d.qfrc_applied[:] = sim.alpha_force(Mv, ve)
+        else:
+            d.qfrc_applied[:] = 0.0
         d.qfrc_applied[g] += F
         return u, v, F, vs
 
     def record(k, u):
         out["U"][k] = u
-        out["T"][k] = sim.kinetic_sheet(Mv)
         out["V"][k] = float(d.energy[0])
         X = tw.positions(d)
         Xall[k] = X
@@ -434,24 +510,31 @@ def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOp
             ts = float(ts_all[i])
             u, v, F, vs = start(i)
             i += 1
-            Pd = sim.dissipation_power(Mv) if damped else 0.0
+            v_pre = d.qvel.copy()
             if s == 0:
                 mujoco.mj_energyPos(m, d)
                 record(k, u)
             if final:             # no step after the last row: the acceleration of a forward pass
                 mujoco.mj_forward(m, d)
                 R = F - sim.A_g * float(d.qacc[g])
+                v_bar = v_pre
             else:
                 mujoco.mj_step2(m, d)
                 steps += 1
                 R = F - sim.A_g * (float(d.qvel[g]) - vs) / hk
+                # the velocity at the step's time: mean of the half-step velocities (leapfrog)
+                v_bar = 0.5 * (v_pre + d.qvel) if stagger else v_pre
+            mujoco.mj_mulM(m, d, Mb, v_bar)            # M(q_n): the step does not refresh it
+            T_n = sim.kinetic_sheet(Mb, v_bar)
+            Pd = sim.dissipation_power(T_n, v_bar) if damped else 0.0
+            v_old = v_pre
             P = (R * v, Pd)   # v = u̇(t): the grip's work rate at the step's time
             if last is not None:
                 W += 0.5 * (last[0] + P[0]) * last[2]
                 D += 0.5 * (last[1] + P[1]) * last[2]
             last = (*P, hk)
             if s == 0:
-                out["R"][k], out["W"][k], out["D"][k] = R, W, D
+                out["R"][k], out["W"][k], out["D"][k], out["T"][k] = R, W, D, T_n
             R_prev = R
             if not (np.isfinite(R) and np.all(np.isfinite(d.qvel))):
                 status = DynTwinStatus.UNSTABLE

@@ -77,6 +77,12 @@ def _to_xml(spec: mujoco.MjSpec) -> tuple[str, mujoco.MjModel]:
             b = bodies[name]
             el.set("pos", num(b.pos))
             el.set("quat", num(b.quat))
+            iel = el.find("inertial")
+            if iel is not None and b.explicitinertial:     # a dynamic twin's masses (t), full precision
+                iel.set("pos", num(b.ipos))
+                iel.set("mass", num(b.mass))
+                if iel.get("diaginertia") is not None:
+                    iel.set("diaginertia", num(b.inertia))
         elif tag == "joint" and name in joints and el.get("joint") is None:
             put(el, joints[name], ("pos", "axis"), ("stiffness", "springref", "armature", "damping"))
         elif tag == "site" and name in sites:
