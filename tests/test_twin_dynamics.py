@@ -302,3 +302,29 @@ def test_cli_generate_and_simulate_dynamic(tmp_path, capsys):
     assert main(["simulate", str(xml), "--dynamic", "--motion", str(bad), "--out", str(out)]) == 2
     assert "not increasing" in capsys.readouterr().err
     assert main(["generate", "--a", "6.5", "--b", "2", "--s", "2.2", "--line-density", "-1", "-o", str(xml)]) == 2
+
+
+def test_animation_of_a_wave_at_the_stated_slow_motion(tmp_path):
+    """A fast ramp of 20x3: the energy front starts at the moving grip and the GIF plays at the slow motion
+    asked for (frame duration = run time between frames × factor)."""
+    from panto_mj.viz.gl import RenderError
+    from panto_mj.viz.dynamic_animation import animate_dynamic, history_from_dynamic
+    lat = Lattice(20, 3, 13.0, 4)
+    _, m = _twin(lat)
+    res = simulate_dynamic(m, ramp_and_hold(0.5, 5e-4, 1e-4, 2e-5))
+    h = history_from_dynamic(res, frames=31)
+    # at the end of the ramp the strain energy sits near the right grip, not yet at the left one
+    x_mid = lat.X0[lat.links].mean(axis=1)[:, 0]
+    k = int(np.argmin(np.abs(res.t_s[np.linspace(0, len(res.t_s) - 1, 31).round().astype(int)] - 5e-4)))
+    dens = h.density[k]
+    right, left = x_mid > 0.75 * x_mid.max(), x_mid < 0.25 * x_mid.max()
+    assert dens[right].mean() > 20 * dens[left].mean()
+    try:
+        path, factor = animate_dynamic(res, tmp_path / "wave.gif", frames=11, slowmo=5000.0, size=(320, 180))
+    except RenderError as exc:
+        pytest.skip(f"no OpenGL backend for offscreen rendering: {exc}")
+    from PIL import Image
+    im = Image.open(path)
+    assert im.n_frames == 11 and factor == 5000.0
+    dt_run = (res.t_s[-1] - res.t_s[0]) / 10
+    assert abs(im.info["duration"] - 1000 * dt_run * 5000.0) <= 1
