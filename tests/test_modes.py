@@ -68,7 +68,7 @@ def test_kelvin_voigt_at_rest_is_beta_times_the_tangent():
     X = m.positions(np.zeros(m.n), 0.0)
     _, C, D = S.damping_forces(X, np.zeros(m.dof.size), True)
     K0 = m.evaluate(np.zeros(m.n), 0.0).K
-    assert np.allclose(C.toarray(), beta * K0.toarray(), rtol=1e-12, atol=1e-15)
+    assert np.allclose(S.matrix(C).toarray(), beta * K0.toarray(), rtol=1e-12, atol=1e-15)
     assert abs(D).max() == 0.0          # at rest (ẋ = 0) the dashpot directions do not matter
 
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .terms import Angle, Axial, Tie
+from .terms import Angle, Axial, Tie, angle_terms
 
 __all__ = ["KelvinVoigt", "DAMPED_KINDS"]
 
@@ -76,34 +76,42 @@ class KelvinVoigt:
 
     def forces(self, X, V, beta, tangent=True):
         """Per family (f, C, D) at positions X (points, 2) in mm and velocities V (points, 2) in mm/s."""
-        out = []
-        for f, part in zip(self.model.families, self.parts):
+        out = [None] * len(self.parts)
+        strain = [i for i, p in enumerate(self.parts) if p is not None and p[0] == "strain"]
+        angles = [i for i in strain if isinstance(self.parts[i][1], Angle)]
+        terms = {}
+        if len(angles) > 1:                          # one geometry pass for every angle family
+            quads = np.concatenate([self.parts[i][1].quads for i in angles])
+            parts = [(self.parts[i][1].rest, self.parts[i][1].k, self.parts[i][1].law) for i in angles]
+            terms = dict(zip(angles, angle_terms(X, quads, parts, tangent)))
+        Vr = V.ravel()
+        for i, (f, part) in enumerate(zip(self.model.families, self.parts)):
             c = f.coords
             m = c.shape[1]
             if part is None or beta == 0:
                 z = np.zeros((len(c), m))
-                out.append((z, np.zeros((len(c), m * m)) if tangent else None,
-                            np.zeros((len(c), m * m)) if tangent else None))
+                out[i] = (z, np.zeros((len(c), m * m)) if tangent else None,
+                          np.zeros((len(c), m * m)) if tangent else None)
                 continue
-            v = V.ravel()[c]                                        # (n, m) element rates
+            v = Vr[c]                                               # (n, m) element rates
             if part[0] == "tie":
                 H = part[1].reshape(len(c), m, m)
                 C = beta * H
                 fe = np.einsum("nij,nj->ni", C, v)
-                out.append((fe, C.reshape(len(c), -1) if tangent else None,
-                            np.zeros((len(c), m * m)) if tangent else None))
+                out[i] = (fe, C.reshape(len(c), -1) if tangent else None,
+                          np.zeros((len(c), m * m)) if tangent else None)
                 continue
             _, fam, k0 = part
-            _, g, H = fam.evaluate(X, tangent)
+            _, g, H = terms[i] if i in terms else fam.evaluate(X, tangent)
             bk = beta * k0
             rate = np.einsum("ni,ni->n", g, v)                       # ẋ_i, mm/s or rad/s
             fe = (bk * rate)[:, None] * g
             if not tangent:
-                out.append((fe, None, None))
+                out[i] = (fe, None, None)
                 continue
             H = H.reshape(len(c), m, m)
             C = bk[:, None, None] * g[:, :, None] * g[:, None, :]
             Hv = np.einsum("nij,nj->ni", H, v)
             D = bk[:, None, None] * (g[:, :, None] * Hv[:, None, :] + rate[:, None, None] * H)
-            out.append((fe, C.reshape(len(c), -1), D.reshape(len(c), -1)))
+            out[i] = (fe, C.reshape(len(c), -1), D.reshape(len(c), -1))
         return out

@@ -50,7 +50,7 @@ T = ½ ẋᵀ M ẋ (every point, grip-held ones included); stored V (elastic en
 of the springs and the elastic part of friction/plasticity elements); dissipated
 D = D_αβ + D_effects (the trapezoidal work of the damping forces and of the
 dissipative families, minus the change of the latter's stored part).
-``balance`` = W − T − V − D, zero up to the integration error.
+``balance`` = W − ΔT − ΔV − D (changes since the first row), zero up to the integration error.
 """
 from __future__ import annotations
 
@@ -60,6 +60,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spl
 
@@ -67,6 +68,7 @@ from ..errors import InputError
 from ..model.damping import KelvinVoigt
 from ..model.inertia import Damping
 from ..model.mass import mass_matrix
+from ..model.terms import Angle, Axial, angle_terms
 from ..model.motion import Motion
 from .solvers import NewtonOptions, Status, newton
 
@@ -100,7 +102,7 @@ class DynamicResult:
 
     ``t_s`` (s), ``u_mm`` (mm), ``R_N`` (N), energies in N·mm: ``work`` of the grip,
     ``kinetic``, ``stored``, ``dissipated`` (``dissipated_damping`` α and β,
-    ``dissipated_effects``), ``balance`` = work − kinetic − stored − dissipated;
+    ``dissipated_effects``), ``balance`` = work − ΔT − ΔV − dissipated (changes since the first row);
     ``xy`` (n, n_main, 2) main-node positions (mm); ``q``, ``v`` (n, n_dofs) free
     displacements (mm) and velocities (mm/s); ``split`` energies by channel (N·mm);
     ``log`` every step; ``status`` and ``message``; ``seconds`` wall time.
@@ -130,7 +132,8 @@ class DynamicResult:
 
     @property
     def balance(self) -> np.ndarray:
-        return self.work - self.kinetic - self.stored - self.dissipated
+        """W − ΔT − ΔV − D (N·mm), changes from the first row: zero up to the integration error."""
+        return self.work - (self.kinetic - self.kinetic[0]) - (self.stored - self.stored[0]) - self.dissipated
 
     @property
     def ok(self) -> bool:
@@ -171,8 +174,112 @@ class _System:
         self.dfree = model.dof[m]
         self.diss = [i for i, f in enumerate(model.families) if hasattr(f, "begin_step")]
         self.elastic_diss = [i for i in self.diss if type(model.families[i]).__name__ == "PrandtlAngle"]
-        starts = np.cumsum([0] + [f.coords.size for f in model.families])
-        self.slices = [slice(a, b) for a, b in zip(starts[:-1], starts[1:])]
+        self._setup_fused()
+
+    # ------------------------------------------------------------ one geometry pass for both
+    def _setup_fused(self):
+        """Families evaluated here from their strain coordinate's gradient and curvature (plain Axial and
+        Angle laws), so that the elastic terms and the dashpots share one geometry pass."""
+        from ..model.damping import DAMPED_KINDS, _Unit
+        fams = self.model.families
+        self.kind_ax = [i for i, f in enumerate(fams) if isinstance(f, Axial) and type(f).evaluate is Axial.evaluate]
+        self.kind_an = [i for i, f in enumerate(fams) if isinstance(f, Angle) and type(f).evaluate is Angle.evaluate]
+        self.other = [i for i in range(len(fams)) if i not in self.kind_ax and i not in self.kind_an]
+        self.unit = _Unit()
+        self.k0 = {}
+        for i in self.kind_ax + self.kind_an:
+            f = fams[i]
+            if f.kind in DAMPED_KINDS:
+                self.k0[i] = np.asarray(f.law.terms(np.zeros(len(f.k)), np.asarray(f.k, float))[2], float)
+
+    def evaluate(self, q, lam, xdot, tangent):
+        """Elastic terms of the model and the β-dashpots at (q, λ) with point rates ``xdot`` (full, mm/s).
+
+        Returns dict: s (free), R (N), split (N·mm per kind), fb (dashpot forces, full), and with
+        ``tangent`` Kdata, Cdata, Ddata in the tangent's pattern (see :class:`~panto_mj.model.damping.KelvinVoigt`).
+        """
+        m = self.model
+        fams = m.families
+        X = m.positions(q, lam)
+        nf = len(fams)
+        g_el, h_el, fb_el, C_el, D_el = [None] * nf, [None] * nf, [None] * nf, [None] * nf, [None] * nf
+        split = {}
+        beta = self.beta
+        V = xdot
+
+        def finish(i, x, G, W, f):
+            """From the strain coordinate x, its gradient G (n, m) and curvature W (n, m, m)."""
+            e, de, d2e = f.law.terms(x, f.k)
+            split[f.kind] = split.get(f.kind, 0.0) + float(np.sum(e))
+            g_el[i] = de[:, None] * G
+            GG = G[:, :, None] * G[:, None, :] if (tangent or (beta and i in self.k0)) else None
+            if tangent:
+                h_el[i] = (d2e[:, None, None] * GG + de[:, None, None] * W).reshape(len(x), -1)
+            mm = G.shape[1]
+            if beta and i in self.k0:
+                v = V[f.coords]
+                bk = beta * self.k0[i]
+                rate = np.einsum("ni,ni->n", G, v)
+                fb_el[i] = (bk * rate)[:, None] * G
+                if tangent:
+                    C_el[i] = (bk[:, None, None] * GG).reshape(len(x), -1)
+                    Wv = np.einsum("nij,nj->ni", W, v)                  # curvature of the strain coordinate
+                    D_el[i] = (bk[:, None, None] * (G[:, :, None] * Wv[:, None, :]
+                                                    + rate[:, None, None] * W)).reshape(len(x), -1)
+            else:
+                fb_el[i] = np.zeros((len(x), mm))
+                if tangent:
+                    C_el[i] = D_el[i] = np.zeros((len(x), mm * mm))
+
+        for i in self.kind_ax:
+            f = fams[i]
+            d = X[f.pairs[:, 1]] - X[f.pairs[:, 0]]
+            ell = np.hypot(d[:, 0], d[:, 1])
+            n = d / ell[:, None]
+            G = np.concatenate([-n, n], axis=1)
+            W = None
+            if tangent:
+                A = (np.eye(2) - n[:, :, None] * n[:, None, :]) / ell[:, None, None]
+                W = np.empty((len(ell), 4, 4))
+                W[:, :2, :2] = A
+                W[:, 2:, 2:] = A
+                W[:, :2, 2:] = -A
+                W[:, 2:, :2] = -A
+            finish(i, ell - f.rest, G, W, f)
+        if self.kind_an:
+            quads = self._quads if hasattr(self, "_quads") else None
+            if quads is None:
+                self._quads = quads = np.concatenate([fams[i].quads for i in self.kind_an])
+            need_h = tangent
+            for i, (x, G, W) in zip(self.kind_an, angle_terms(X, quads, [(fams[i].rest, np.ones(len(fams[i].k)),
+                                                                           self.unit) for i in self.kind_an],
+                                                               need_h)):
+                finish(i, x, G, None if W is None else W.reshape(len(x), 8, 8), fams[i])
+        for i in self.other:
+            f = fams[i]
+            e, g, H = f.evaluate(X, tangent)
+            split[f.kind] = split.get(f.kind, 0.0) + float(np.sum(e))
+            g_el[i], h_el[i] = g, H
+            c = f.coords
+            mm = c.shape[1]
+            part = self.kv.parts[i]
+            if beta and part is not None and part[0] == "tie":
+                Ct = beta * part[1].reshape(len(c), mm, mm)
+                fb_el[i] = np.einsum("nij,nj->ni", Ct, V[c])
+                if tangent:
+                    C_el[i], D_el[i] = Ct.reshape(len(c), -1), np.zeros((len(c), mm * mm))
+            else:
+                fb_el[i] = np.zeros((len(c), mm))
+                if tangent:
+                    C_el[i] = D_el[i] = np.zeros((len(c), mm * mm))
+        gfull = np.bincount(m._gcoords, np.concatenate([g.ravel() for g in g_el]), minlength=m.dof.size)
+        out = {"X": X, "split": split, "s": self.to_free(gfull), "R_int": float(self.ub @ gfull),
+               "fb": np.bincount(m._gcoords, np.concatenate([g.ravel() for g in fb_el]), minlength=m.dof.size)}
+        if tangent:
+            out["Kdata"] = self.assemble(h_el)
+            out["Cdata"] = self.assemble(C_el)
+            out["Ddata"] = self.assemble(D_el)
+        return out
 
     def full_velocity(self, v, udot):
         x = self.ub * udot
@@ -188,10 +295,27 @@ class _System:
         return np.bincount(self.model._gcoords, g, minlength=self.model.dof.size)
 
     def assemble(self, per_family):
-        """Free-dof sparse matrix from per-family element blocks (model order), the model's pattern."""
+        """Data (in the tangent's sparsity pattern) of the free-dof matrix of per-family element blocks."""
         P = self.model._pattern
         hv = np.concatenate([h.ravel() for h in per_family])
-        data = np.bincount(P["inv"], hv[P["qq"]], minlength=P["nnz"])
+        return np.bincount(P["inv"], hv[P["qq"]], minlength=P["nnz"])
+
+    def pattern_data(self, A):
+        """The entries of a free-dof sparse matrix A at the tangent's pattern positions (A's support ⊂ pattern)."""
+        P = self.model._pattern
+        A = sp.coo_matrix(A)
+        ip, ix = P["indptr"], P["indices"]
+        pos = np.empty(A.nnz, np.int64)
+        for k, (r, c) in enumerate(zip(A.row, A.col)):
+            lo, hi = ip[r], ip[r + 1]
+            j = lo + int(np.searchsorted(ix[lo:hi], c))
+            if j >= hi or ix[j] != c:
+                raise ValueError(f"mass entry ({r}, {c}) outside the tangent's sparsity pattern")
+            pos[k] = j
+        return np.bincount(pos, A.data, minlength=P["nnz"])
+
+    def matrix(self, data):
+        P = self.model._pattern
         n = self.model.n
         return sp.csr_matrix((data, P["indices"], P["indptr"]), shape=(n, n))
 
@@ -228,9 +352,18 @@ class _System:
         return e
 
 
+@dataclass
+class _Ev:
+    """The elastic part of one evaluation: R (N), split (N·mm), s (free forces, N), K (pattern data) or None."""
+
+    R: float
+    split: dict
+    s: np.ndarray
+    K: np.ndarray | None
+
+
 def _factor(J):
     if J.shape[0] <= 400:
-        import scipy.linalg as sla
         lu = sla.lu_factor(J.toarray(), check_finite=False)
         return lambda b: sla.lu_solve(lu, b, check_finite=False)
     return spl.splu(J.tocsc()).solve
@@ -277,10 +410,12 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
     S = _System(m)
     M, alpha = S.M, S.alpha
     Mqq, mqu, muu = M.qq, M.qu, M.uu
+    Mdata = S.pattern_data(Mqq)
     tt = motion.t_s
     nrow = len(tt)
     umax = m.u_max
-    nmain = m.lattice.n_main
+    has_xy = m.observe is not None or len(m.X0) >= m.lattice.n_main   # a hand-built model may have no lattice points
+    nmain = m.lattice.n_main if has_xy else 0
     out = dict(R=np.zeros(nrow), W=np.zeros(nrow), T=np.zeros(nrow), V=np.zeros(nrow), Dd=np.zeros(nrow),
                De=np.zeros(nrow), xy=np.zeros((nrow, nmain, 2)), q=np.zeros((nrow, m.n)), v=np.zeros((nrow, m.n)))
     split = {}
@@ -326,7 +461,8 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
         out["W"][i], out["Dd"][i], out["De"][i] = state["W"], state["Dd"], state["De"]
         out["T"][i] = M.kinetic(xd)
         out["V"][i] = S.stored(ev.split, X)
-        out["xy"][i] = m.main_positions(X)
+        if has_xy:
+            out["xy"][i] = m.main_positions(X)
         out["q"][i], out["v"][i] = state["q"], state["v"]
         for k, val in ev.split.items():
             split.setdefault(k, np.zeros(nrow))[i] = val
@@ -345,15 +481,23 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
             m.families[i].begin_step(state["X"], h)
         c0, c1 = 4.0 / h ** 2, 2.0 / h
         qk = qn + h * vn + 0.5 * h * h * an
-        ok, it, res = False, 0, np.inf
-        for it in range(opts.max_iter + 1):
+
+        def residual(qk, tangent):
             ak = c0 * (qk - qn - h * vn) - an
             vk = c1 * (qk - qn) - vn
-            X = m.positions(qk, lam1)
             xd = S.full_velocity(vk, ud1)
-            ev = m.evaluate(qk, lam1)
-            fb, Cb, Db = S.damping_forces(X, xd, True)
+            o = S.evaluate(qk, lam1, xd, tangent)
+            ev = _Ev(o["R_int"], o["split"], o["s"], o.get("Kdata"))
+            fb = o["fb"]
             r = (Mqq @ ak + mqu * udd1 + alpha * (Mqq @ vk + mqu * ud1) + S.to_free(fb) + ev.s)
+            return [ak, vk, o["X"], xd, ev, fb, o.get("Cdata"), o.get("Ddata"), r]
+
+        # Newton with the exact tangent; after a correction the residual is evaluated first (cheap) and
+        # the tangent only when another correction is needed
+        ok, it, res = False, 0, np.inf
+        cur = residual(qk, True)
+        for it in range(opts.max_iter + 1):
+            ak, vk, X, xd, ev, fb, Cb, Db, r = cur
             res = float(np.max(np.abs(r)))
             if not np.isfinite(res):
                 break
@@ -362,22 +506,20 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
                 break
             if it == opts.max_iter:
                 break
-            J = (c0 + c1 * alpha) * Mqq + ev.K
-            if Cb is not None:
-                J = J + c1 * Cb + Db
+            if ev.K is None:
+                cur = residual(qk, True)
+                ak, vk, X, xd, ev, fb, Cb, Db, r = cur
+            Jd = (c0 + c1 * alpha) * Mdata + ev.K
+            if S.beta:
+                Jd = Jd + c1 * Cb + Db
             try:
-                dq = _factor(J)(r)
+                dq = _factor(S.matrix(Jd))(r)
             except (RuntimeError, np.linalg.LinAlgError, ValueError):
                 break
             qk = qk - dq
+            cur = residual(qk, False)
             if np.max(np.abs(dq)) <= opts.xtol * (1.0 + np.max(np.abs(qk))):
-                ak = c0 * (qk - qn - h * vn) - an
-                vk = c1 * (qk - qn) - vn
-                X = m.positions(qk, lam1)
-                xd = S.full_velocity(vk, ud1)
-                ev = m.evaluate(qk, lam1, hessian=False)
-                fb, _, _ = S.damping_forces(X, xd, False)
-                r = (Mqq @ ak + mqu * udd1 + alpha * (Mqq @ vk + mqu * ud1) + S.to_free(fb) + ev.s)
+                ak, vk, X, xd, ev, fb, Cb, Db, r = cur
                 res = float(np.max(np.abs(r)))
                 ok = np.isfinite(res)
                 it += 1
@@ -403,7 +545,8 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
                      Ve=Ve)
         log.append(DynamicStep(t1, h, it, res))
         if S.diss:
-            ev = m.evaluate(qk, lam1, hessian=False)
+            o = S.evaluate(qk, lam1, xd, False)
+            ev = _Ev(o["R_int"], o["split"], o["s"], None)
         return ev, X, xd
 
     try:
