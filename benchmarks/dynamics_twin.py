@@ -67,8 +67,8 @@ def run(case, duration, substeps, courants, kinds):
         truth = rb.R_N + (rb.R_N - ra.R_N) / 3
         Rm = float(np.max(np.abs(truth)))
         rows.append((case, kind, f"reference s={substeps}", float(np.max(np.abs(ra.R_N - truth))) / Rm, ta, ""))
-        rows.append((case, kind, f"reference s={2 * substeps}", float(np.max(np.abs(rb.R_N - truth))) / Rm / 4,
-                     tb, "(error: s-error/4)"))
+        rows.append((case, kind, f"reference s={2 * substeps}", float(np.max(np.abs(rb.R_N - ra.R_N))) / Rm / 3,
+                     tb, "(error estimate: s-difference/3)"))
         for c in courants:
             res = simulate_dynamic(m, mot, DynTwinOptions(courant=c, timestep_s=h * c / 0.4))
             err = float(np.max(np.abs(res.R_N - truth))) / Rm

@@ -85,8 +85,11 @@ def test_inertial_is_explicit_and_file_round_trips(tmp_path):
     m1 = mujoco.MjModel.from_xml_path(str(p))
     assert np.array_equal(m0.body_mass, m1.body_mass)
     assert np.array_equal(m0.body_inertia[:, 2], m1.body_inertia[:, 2])
-    assert not np.any(m1.dof_armature)
     tw = read_twin(p)
+    arm = m1.dof_armature.copy()
+    assert arm[tw.grip_dof] > 1e5 * np.sum(m1.body_mass)       # the crosshead on the prescribed grip only
+    arm[tw.grip_dof] = 0.0
+    assert not np.any(arm)                                      # no artificial armature on the sheet
     assert tw.meta["mass"] == SPECIMEN_INERTIA.to_json()
     assert tw.meta["damping_params"] == {"alpha_per_s": 10.0, "beta_s": 1e-5}
 
@@ -187,7 +190,11 @@ def test_alpha_force_is_minus_alpha_M_qdot():
     M = np.zeros((mm.nv, mm.nv))
     mujoco.mj_fullM(mm, d, M)
     M[sim.g, sim.g] -= sim.A_g
-    assert np.allclose(sim.alpha_force(Mv, d.qvel), -alpha * M @ d.qvel, rtol=1e-12, atol=1e-12 * alpha * np.abs(M).max())
+    a, b = sim.alpha_force(Mv, d.qvel), -alpha * M @ d.qvel
+    rows = np.arange(mm.nv) != sim.g
+    assert np.allclose(a[rows], b[rows], rtol=1e-12, atol=1e-12 * np.abs(b).max())
+    # the grip row: the crosshead (about 1e6 × the sheet) taken out, so agreement to round-off of A_g·v
+    assert abs(a[sim.g] - b[sim.g]) < 1e-14 * alpha * sim.A_g * abs(d.qvel[sim.g])
 
 
 def test_energy_balance_and_reaction_sign():

@@ -4,8 +4,8 @@ The twin must carry mass (:func:`panto_mj.twin.inertia.dynamic_spec`, ``panto-mj
 --line-density``).  Units: mm, N, s, t; energies N·mm.
 
 **Grip motion, kinematically.**  The servo of the quasi-static twin is switched
-off; the grip slide ``grip_x`` gets an armature A_g = ``grip_mass_ratio`` × the
-sheet's mass (the machine's crosshead), and before every step its position and
+off; the grip slide ``grip_x`` has an armature A_g = ``grip_mass_ratio`` × the
+sheet's mass (the machine's crosshead, written by the generator), and before every step its position and
 velocity are set to u(t), u̇(t) of the :class:`~panto_mj.model.motion.Motion`
 spline and the drive force F = A_g·ü(t) + R_prev is applied on it, so during
 the step the grip accelerates with ü(t) up to (R_prev − R)/A_g (≤ 1e-6 of
@@ -198,6 +198,7 @@ class DynTwinResult:
 
 
 def _sheet_mass(m) -> float:
+    """Σ body masses, t (the sheet: the grip bodies carry only their points' shares)."""
     return float(np.sum(m.body_mass[1:]))
 
 
@@ -288,7 +289,11 @@ class DynamicTwin:
         m.actuator_biasprm[a, :] = 0.0
         self.m_sheet = _sheet_mass(m)
         self.A_g = o.grip_mass_ratio * self.m_sheet
-        m.dof_armature[g] = self.A_g
+        setconst = not math.isclose(float(m.dof_armature[g]), self.A_g, rel_tol=1e-6)
+        if setconst:
+            m.dof_armature[g] = self.A_g
+        else:                                    # the generator's crosshead: keep it (no mj_setConst)
+            self.A_g = float(m.dof_armature[g])
         self.h_max, self.w_max = (o.timestep_s, None) if o.timestep_s is not None else \
             ((float(dyn["timestep_s"]), None) if dyn.get("timestep_s") else
              choose_timestep(m, self.integrator, o.courant, g, o.accuracy_omega))
@@ -302,7 +307,8 @@ class DynamicTwin:
         m.opt.iterations = max(int(m.opt.iterations), 100)
         self._set_h(self.h_max)
         self.d = mujoco.MjData(m)
-        mujoco.mj_setConst(m, self.d)            # the armature changed the constants
+        if setconst:                             # the armature changed the constants
+            mujoco.mj_setConst(m, self.d)
         # constraint regulariser R ∝ MuJoCo's inverse-weight estimates: scaled down so the connects and
         # midpoint equalities are hard to within that factor (R/A leaks a fraction of the unconstrained
         # acceleration into the constraint, which its reference damping then dissipates)

@@ -41,7 +41,9 @@ specimen link's μℓ₀³/12) and massless bodies :data:`FLOOR` t.
 Damping.  Kelvin–Voigt β (s): every joint spring gets joint damping β·k₁ and
 every spring tendon tendon damping β·k₁ (k₁ its stiffness at rest, N/mm or
 N·mm/rad): a dashpot on the spring's own coordinate rate, exact.  The
-quasi-static armature and relaxation damping are removed (armature 0).
+quasi-static armature and relaxation damping are removed (armature 0 on every
+joint of the sheet; the grip slide ``grip_x``, prescribed by the driver, carries
+the machine's crosshead, :data:`GRIP_MASS_RATIO` × the sheet's mass).
 Mass-proportional α (1/s) is the force α·M·q̇ in the ground frame: MuJoCo has
 no such element, so the dynamic driver applies it as the generalised force
 ``qfrc_applied = −α·M(q)·q̇`` (``mj_mulM``, MuJoCo's own mass matrix) before
@@ -64,7 +66,10 @@ from .plan import _Plan
 from .registry import _MADE, remember
 from .spec import model_to_spec
 
-__all__ = ["AXIAL", "FLOOR", "dynamic_spec", "link_masses", "mass_points"]
+__all__ = ["AXIAL", "FLOOR", "GRIP_MASS_RATIO", "dynamic_spec", "link_masses", "mass_points"]
+
+GRIP_MASS_RATIO = 1e6
+"""Armature of the grip slide (the machine's crosshead) over the sheet's mass."""
 
 AXIAL = ("consistent", "rod")
 FLOOR = 2e-15
@@ -226,6 +231,13 @@ def dynamic_spec(model: Model, inertia: Inertia, damping: Damping = Damping(), *
         body.inertia = full.tolist()
         body.iquat = [1.0, 0.0, 0.0, 0.0]
     remember(spec, sb + new_b, sj + new_j)
+    # the machine's crosshead: the grip slide carries GRIP_MASS_RATIO × the sheet's mass as armature, so
+    # the dynamic driver (panto_mj.twin.dynamic) prescribes u(t) through it without changing the
+    # compiled constants (an mj_setConst of a 60x10 twin costs tens of seconds)
+    sheet = sum(mm for pts in points.values() for mm, _ in pts) + sum(r[0] for rr in rods.values() for r in rr) \
+        + sum(x[3] for x in mids)
+    grip = next(j for j in sj if j.name == "grip_x")
+    grip.armature = GRIP_MASS_RATIO * sheet
     # metadata: the dynamic block (the quasi-static keys unchanged)
     txt = next(t for t in spec.texts if t.name == TEXT_NAME)
     meta = json.loads(txt.data)
