@@ -335,3 +335,13 @@ def test_animation_of_a_wave_at_the_stated_slow_motion(tmp_path):
     assert im.n_frames == 11 and factor == 5000.0
     dt_run = (res.t_s[-1] - res.t_s[0]) / 10
     assert abs(im.info["duration"] - 1000 * dt_run * 5000.0) <= 1
+
+
+def test_too_long_a_step_is_reported_unstable():
+    """Beyond the spectrum's stability limit the run stops with status UNSTABLE (not a silently reset state)."""
+    lat = paper_specimen()
+    _, m = _twin(lat)
+    h = DynamicTwin(m).h_max / 0.4            # the stability limit 2/ω_max
+    res = simulate_dynamic(m, ramp_and_hold(1.0, 0.002, 0.002, 1e-4), DynTwinOptions(timestep_s=4 * h))
+    assert not res.ok and "courant" in res.message
+    assert np.isnan(res.R_N[-1])

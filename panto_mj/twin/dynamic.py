@@ -73,6 +73,9 @@ _NAMES = {int(mujoco.mjtIntegrator.mjINT_EULER): "euler", int(mujoco.mjtIntegrat
           int(mujoco.mjtIntegrator.mjINT_DISCRETE): "discrete"}
 
 
+_BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)
+
+
 class DynTwinError(ValueError):
     """A dynamic twin run cannot start (no mass, bad motion, bad option); the message says what to do."""
 
@@ -542,7 +545,8 @@ def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOp
             if s == 0:
                 out["R"][k], out["W"][k], out["D"][k], out["T"][k] = R, W, D, T_n
             R_prev = R
-            if not (np.isfinite(R) and np.all(np.isfinite(d.qvel))):
+            if d.warning[_BADQACC].number or not (np.isfinite(R) and np.isfinite(d.qvel[g])):
+                # MuJoCo resets the state on a non-finite or huge acceleration (and warns): stop there
                 status = DynTwinStatus.UNSTABLE
                 message = (f"the state became non-finite at t = {ts:.6g} s (step {hk:.3g} s, {sim.integrator}); "
                            f"use a smaller courant or timestep_s")
