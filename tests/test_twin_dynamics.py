@@ -251,16 +251,19 @@ def test_reaction_matches_reference_short_ramp():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("case", ["specimen", "20x3"])
 @pytest.mark.parametrize("kind", ["ramp", "harmonic"])
-def test_reaction_matches_reference_specimen_1e3(kind):
-    """Issue 20 target: specimen, 40 ms, R(t) within 1e-3 of max |R| (α = 50 1/s, β = 1e-5 s)."""
-    lat = paper_specimen()
+def test_reaction_matches_reference_1e3(case, kind):
+    """Issue 20 target: 40 ms, R(t) within 1e-3 of max |R| of the reference (α = 50 1/s, β = 1e-5 s)."""
+    lat = paper_specimen() if case == "specimen" else Lattice(20, 3, 13.0, 4)
     dmp = Damping(50.0, 1e-5)
     model, m = _twin(lat, damping=dmp)
     motion = ramp_and_hold(1.0, 0.01, 0.03, 1e-4) if kind == "ramp" else harmonic(0.5, 100.0, 0.04, 1e-4)
-    ref = _reference_R(model, motion, dmp, 8)
-    res = simulate_dynamic(m, motion, DynTwinOptions(courant=0.4))
+    ref = _reference_R(model, motion, dmp, 4)
+    res = simulate_dynamic(m, motion)
+    assert res.ok
     assert np.max(np.abs(res.R_N - ref)) / np.max(np.abs(ref)) < 1e-3
+    assert np.max(np.abs(res.balance)) < 1e-3 * np.max(np.abs(res.work))
 
 
 def test_bad_dynamic_input_is_named():
