@@ -187,28 +187,21 @@ def dynamic_spec(model: Model, inertia: Inertia, damping: Damping = Damping(), *
     if axial == "consistent" and layout not in ("star", "layers"):
         raise MjcfError(f"layout {layout!r}: the consistent mass is built on the star trees (links hang from "
                         f"the body of their near end); use layout 'star' or 'layers', or axial='rod'")
-    spec = model_to_spec(model, layout=layout, visual=visual, dynamics=Dynamics(), name=name)
     plan = _Plan(model, layout, visual)
-    made = _MADE.get(spec)
-    sb, sj = list(made["bodies"]), list(made["joints"])
     points, rods, mids = mass_points(plan, inertia, axial)
-    beta = float(damping.beta)
-    for j in sj:                      # no artificial armature; Kelvin–Voigt β·k on every joint spring
-        j.armature = 0.0
-        k1 = float(j.stiffness[0]) if np.ndim(j.stiffness) else float(j.stiffness)
-        j.damping = [beta * k1, 0.0, 0.0]
-    for t in spec.tendons:
-        k1 = float(t.stiffness[0]) if np.ndim(t.stiffness) else float(t.stiffness)
-        if k1 > 0:                    # spring tendons; effect dampers keep their own damping
-            t.damping = [beta * k1, 0.0, 0.0] if np.ndim(t.damping) else beta * k1
     slide_of = {}
     for bi, b in enumerate(plan.bodies):
         for jn, jt, _ax, _p in b.joints:
             if jt == mujoco.mjtJoint.mjJNT_SLIDE and b.link >= 0 and jn == plan.link_slide.get(b.link):
                 slide_of[bi] = plan.joint_spring[jn][0] if jn in plan.joint_spring else jn
-    new_b, new_j = [], []
-    for k, bi, ell, mm in mids:
-        body = sb[bi]
+    mid_of = {bi: (ell, mm) for _k, bi, ell, mm in mids}
+    new_b, new_j, pairs = [], [], []
+
+    def add_mid(spec_, body, _pb, bi):
+        """The midpoint body of the link carried by ``body``, made right after it (cheap: newest body)."""
+        if bi not in mid_of:
+            return
+        ell, mm = mid_of[bi]
         mid = body.add_body(name=f"mid_{body.name}", pos=[-ell / 2, 0.0, 0.0], quat=[1.0, 0.0, 0.0, 0.0])
         jn = f"mid_{body.name}"
         mj = mid.add_joint(name=jn, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1.0, 0.0, 0.0], pos=[0.0, 0.0, 0.0],
@@ -218,11 +211,26 @@ def dynamic_spec(model: Model, inertia: Inertia, damping: Damping = Damping(), *
         mid.ipos = [0.0, 0.0, 0.0]
         mid.inertia = [FLOOR, FLOOR, FLOOR]
         mid.iquat = [1.0, 0.0, 0.0, 0.0]
-        eq = spec.add_equality(name=f"half_{body.name}", type=mujoco.mjtEq.mjEQ_JOINT,
-                               objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=jn, name2=slide_of[bi])
-        eq.data[:5] = [0.0, -0.5, 0.0, 0.0, 0.0]
         new_b.append(mid)
         new_j.append(mj)
+        pairs.append((body.name, jn, slide_of[bi]))
+
+    spec = model_to_spec(model, layout=layout, visual=visual, dynamics=Dynamics(), name=name, body_hook=add_mid)
+    made = _MADE.get(spec)
+    sb, sj = list(made["bodies"]), list(made["joints"])
+    beta = float(damping.beta)
+    for j in sj:                      # no artificial armature; Kelvin–Voigt β·k on every joint spring
+        j.armature = 0.0
+        k1 = float(j.stiffness[0]) if np.ndim(j.stiffness) else float(j.stiffness)
+        j.damping = [beta * k1, 0.0, 0.0]
+    for t in spec.tendons:
+        k1 = float(t.stiffness[0]) if np.ndim(t.stiffness) else float(t.stiffness)
+        if k1 > 0:                    # spring tendons; effect dampers keep their own damping
+            t.damping = [beta * k1, 0.0, 0.0] if np.ndim(t.damping) else beta * k1
+    for bname, jn, sl in pairs:
+        eq = spec.add_equality(name=f"half_{bname}", type=mujoco.mjtEq.mjEQ_JOINT,
+                               objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=jn, name2=sl)
+        eq.data[:5] = [0.0, -0.5, 0.0, 0.0, 0.0]
     for bi, body in enumerate(sb):
         M, com, full = _inertial(points[bi], rods[bi])
         body.explicitinertial = True

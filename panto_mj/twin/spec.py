@@ -24,7 +24,7 @@ __all__ = ['model_to_spec', 'generate']
 
 # --------------------------------------------------------------------------- spec
 def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions = VisualOptions(),
-                  dynamics: Dynamics = Dynamics(), name: str | None = None) -> mujoco.MjSpec:
+                  dynamics: Dynamics = Dynamics(), name: str | None = None, body_hook=None) -> mujoco.MjSpec:
     """Build the MuJoCo twin of ``model`` from its per-element stiffness arrays.
 
     Parameters
@@ -44,6 +44,10 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
         Integrator settings and per-dof armature/damping time scale, s.
     name : str, optional
         Model name (default from the lattice).
+    body_hook : callable, optional
+        ``body_hook(spec, body, plan_body, index)`` right after each body and its joints are made
+        (a modifier adds children there: MuJoCo's ``add_body`` under an older body costs time
+        proportional to the spec, under the newest body it does not).
 
     Raises
     ------
@@ -141,6 +145,8 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
                 _, poly, off = plan.joint_spring[jn]
                 j.stiffness = poly.tolist()
                 j.springref = off
+        if body_hook is not None:
+            body_hook(spec, body, b, bi)
         if b.point >= 0:  # every point body: a node sphere (also gives it a mass)
             body.add_geom(default=d_node, name=f"node_{b.name}")
         if b.link >= 0:
