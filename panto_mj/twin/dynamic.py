@@ -106,6 +106,8 @@ class DynTwinOptions:
         ``solref`` time constant of the connects and joint equalities, in steps (≥ 2, MuJoCo's safe minimum).
     constraint_compliance : float
         Factor (0 < f ≤ 1) on MuJoCo's inverse-weight estimates that set the constraints' regulariser.
+    solver_tolerance : float
+        ``opt.tolerance`` of MuJoCo's constraint solver (Newton).
     alpha : float, optional
         Mass-proportional damping α, 1/s; default the file's.
     """
@@ -117,6 +119,8 @@ class DynTwinOptions:
     grip_mass_ratio: float = 1e6
     constraint_timeconst_steps: float = 2.0
     constraint_compliance: float = 1e-6
+    solver_tolerance: float = 1e-12
+    solver: str = "newton"
     alpha: float | None = None
 
     def __post_init__(self):
@@ -306,7 +310,9 @@ class DynamicTwin:
         if o.constraint_timeconst_steps < 2:
             m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_REFSAFE)
         m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_ENERGY)
-        m.opt.tolerance = 1e-12
+        m.opt.tolerance = o.solver_tolerance
+        m.opt.solver = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG,
+                        "pgs": mujoco.mjtSolver.mjSOL_PGS}[o.solver]
         m.opt.iterations = max(int(m.opt.iterations), 100)
         self._set_h(self.h_max)
         self.d = mujoco.MjData(m)
