@@ -9,7 +9,8 @@ library), ``spec`` (the MjSpec), ``files`` (MJCF at full precision, scene),
 ``read`` (a twin read back), ``quasistatic``, ``calibrate``; ``joint_dynamics``
 (armature and damping from the plan), ``registry`` (the elements a spec was
 built with), ``cache`` (compiled ``.mjb`` of large MJCF files), ``batch``
-(many stiffness sets through ``mujoco.rollout``).
+(many stiffness sets through ``mujoco.rollout``); ``inertia`` (mass and damping: the
+dynamic modifier of the MJCF) and ``dynamic`` (dynamic runs under a prescribed grip motion u(t)).
 
 The names of the former ``panto_mj.twin`` module are re-exported here.
 """
