@@ -26,6 +26,15 @@ def add_arguments(p):
                                   "and NAME.broken.png, the sheet after the last event)")
     p.add_argument("--animate", help="with rupture: a GIF going through every increment and event (sawtooth and "
                                      "sheet, broken elements in red)")
+    from ._dynamic import add_mass_args, add_motion_args
+    g = p.add_argument_group("dynamics (issue 20; docs/guide/dynamics.md)")
+    g.add_argument("--dynamic", action="store_true",
+                   help="integrate the sheet with its mass along u(t) (Newmark average acceleration); the CSV "
+                        "then has t_s,u_mm,R_N and the energies")
+    g.add_argument("--dt", type=float, default=None, help="dynamic: largest time step, s (default: the motion's rows)")
+    g.add_argument("--substeps", type=int, default=1, help="dynamic: time steps per motion row (default 1)")
+    add_mass_args(p)
+    add_motion_args(p)
 
 
 def run(args) -> int:
@@ -35,6 +44,9 @@ def run(args) -> int:
     test = test_from_args(args)
     u_max = test.travel_sign * abs(args.u_max) if test.kind == "compression" else args.u_max
     model = build_model(lat, (args.a, args.b, args.s), u_max=u_max, bending=args.bending, test=test)
+    if args.dynamic:
+        from ._dynamic_reference import run_dynamic
+        return run_dynamic(args, model)
     criteria = rupture_criteria_from_args(args)
     if args.animate and not criteria:
         raise UserError("--animate shows a path through rupture: give --pivot-rupture or --fiber-rupture")

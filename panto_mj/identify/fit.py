@@ -142,7 +142,9 @@ class FitResult:
             "numerical_warnings": self.numerical_warnings,
             "not_identified": sorted(self.identifiability),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
-            "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
+            "note": ("dynamic model: mass (specimen.mass) and damping alpha, beta, integrated along u(t)"
+                     if getattr(self.spec, "dynamics", None) is not None else
+                     "elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
             "iterations": self.log,
             "per_recording": [
@@ -240,7 +242,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     if not chans:
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
-    fwds = [forward(r, sp) for r, sp in zip(recs, specs)]
+    fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     use_sens = all(getattr(f, "analytic_jacobian", False) for f in fwds)
     counter = {"solves": 0, "sensitivities": 0}
     stages = {}
@@ -425,6 +427,43 @@ def _single_precision(J, r, chans, n_recs, free, th, estimated):
     return out
 
 
+def _forward_for(forward, rec, spec):
+    """The forward model of one recording: the dynamic one for a spec with mass when the default is asked."""
+    if getattr(spec, "dynamics", None) is not None and forward is Forward:
+        from .dynamic_forward import DynamicForward
+        return DynamicForward(rec, spec)
+    return forward(rec, spec)
+
+
+def _dynamic_specs(recs, spec):
+    """Specs for recordings some of which have ``specimen.mass``: each its own, the dynamic ones with mass.
+
+    The template (whose free parameters the fit varies) carries dynamics, so ``alpha`` and ``beta`` are
+    fitted; a quasi-static recording's spec has none (its prediction does not depend on them).
+    """
+    from ..model.dynamic import Dynamics
+    first = next(r for r in recs if getattr(r, "mass", None) is not None)
+    tmpl = spec or ModelSpec(first.lattice, test=first.test)
+    if tmpl.dynamics is None:
+        tmpl = dataclasses.replace(tmpl, dynamics=Dynamics(first.mass))
+    ell = {round(r.lattice.link_length_mm, 9) for r in recs}
+    if len(ell) > 1:
+        raise InputError(f"recordings with link lengths {sorted(ell)} mm: a and b are per link (Eq. 16), so one "
+                         f"a, b, s fits only specimens of one pitch, fiber angle and number of links per segment")
+    specs = []
+    for r in recs:
+        umax = float(np.max(np.abs(r.u_mm)))
+        if not umax > 0:
+            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: u_mm never leaves 0; nothing to fit")
+        dyn = Dynamics(r.mass) if getattr(r, "mass", None) is not None else None
+        if dyn is not None and r.t_s is None:
+            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: specimen.mass without t_s; a dynamic "
+                             "recording needs the time of every sample (s)")
+        specs.append(ModelSpec(r.lattice, u_max=umax, effects=list(tmpl.effects), bending=tmpl.bending,
+                               fixed=dict(tmpl.fixed), test=r.test, dynamics=dyn))
+    return tmpl, specs
+
+
 def recording_specs(recs, spec: ModelSpec | None = None):
     """(template spec, one ModelSpec per recording) for a fit of one material.
 
@@ -433,6 +472,8 @@ def recording_specs(recs, spec: ModelSpec | None = None):
     get their own lattice, test and u_max, sharing the template's effects,
     bending law and fixed values: one set of parameters for the material.
     """
+    if any(getattr(r, "mass", None) is not None for r in recs):
+        return _dynamic_specs(recs, spec)
     lat = recs[0].lattice
     same = all(r.lattice.spec() == lat.spec() and r.test == recs[0].test for r in recs)
     if same:

@@ -31,7 +31,7 @@ __all__ = ["Recording", "RecordingError", "read_recording", "write_recording",
 
 FORMAT = "panto-recording/1"
 SPECIMEN_KEYS = ("nx", "ny", "pitch_mm", "subdivisions")
-SPECIMEN_OPTIONAL = ("fiber_angle_deg",)
+SPECIMEN_OPTIONAL = ("fiber_angle_deg", "mass")
 SIGMA_CHANNELS = ("R_N", "xy_mm")
 HOLD_TOL_MM = 1e-6
 _META_KEYS = ("format", "specimen", "test", "description", "sigma")
@@ -66,6 +66,8 @@ class Recording:
     comments : list of str -- ``#`` lines of the CSV, written back before the header.
     test : LoadCase -- the test (JSON ``test``; bias extension when absent): ``u_mm`` is the
         machine's travel and ``R_N`` its reaction along the test's direction.
+    mass : Inertia or None -- the JSON ``specimen.mass`` (line density g/mm, pivot mass g): a dynamic
+        recording, analysed with inertia (``t_s`` required); None: quasi-static.
     """
 
     path: Path | None
@@ -83,6 +85,7 @@ class Recording:
     columns: list = field(default_factory=list)
     comments: list = field(default_factory=list)
     test: LoadCase = BIAS
+    mass: object = None
 
     @property
     def n_samples(self) -> int:
@@ -125,10 +128,22 @@ def _real(v) -> bool:
     return isinstance(v, numbers.Real) and not isinstance(v, bool)
 
 
+def _mass_from(spec, where: str):
+    """The ``specimen.mass`` object as an Inertia (None when absent: a quasi-static recording)."""
+    if not isinstance(spec, dict) or "mass" not in spec:
+        return None
+    from ..model.inertia import Inertia
+    try:
+        return Inertia.from_json(spec["mass"])
+    except ValueError as e:              # InputError
+        raise RecordingError(f"{where}key 'specimen.mass': {e}") from None
+
+
 def _lattice_from(spec, where: str) -> Lattice:
     allowed = ", ".join(SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
     _need(isinstance(spec, dict), f"{where}key 'specimen' is {spec!r}; expected an object with "
           f"keys {allowed}")
+    spec = {k: v for k, v in spec.items() if k != "mass"}      # specimen.mass: see _mass_from
     unknown = ", ".join(repr(k) for k in spec if k not in SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
     _need(not unknown, f"{where}key 'specimen' has unknown key(s) {unknown}; allowed keys are {allowed}")
     missing = ", ".join(repr(k) for k in SPECIMEN_KEYS if k not in spec)
@@ -172,7 +187,8 @@ def _read_meta(jpath: Path):
     sigma = _check_sigma(meta.get("sigma", {}), where)
     test = _test_from(meta.get("test"), lattice, where)
     extra = {k: v for k, v in meta.items() if k not in _META_KEYS}
-    return meta["specimen"], lattice, description, sigma, extra, test
+    mass = _mass_from(meta["specimen"], where)
+    return meta["specimen"], lattice, description, sigma, extra, test, mass
 
 
 def _test_from(obj, lattice: Lattice, where: str) -> LoadCase:
@@ -284,10 +300,14 @@ def read_recording(path) -> Recording:
     missing = " and ".join(str(p) for p in (jpath, cpath) if not p.is_file())
     _need(not missing, f"{missing}: file not found; a recording is two files side by side, "
           f"{jpath.name} (metadata) and {cpath.name} (samples)")
-    specimen, lattice, description, sigma, extra, test = _read_meta(jpath)
+    specimen, lattice, description, sigma, extra, test, mass = _read_meta(jpath)
     samples, lines = _read_samples(cpath, lattice)
     _check_travel(test, samples["u_mm"], lines, f"{cpath}: ")
-    return Recording(stem, specimen, lattice, description, sigma, extra, **samples, test=test)
+    _need(mass is None or samples["t_s"] is not None,
+          f"{cpath}: the recording has specimen.mass in {jpath.name} (a dynamic test, analysed with inertia) "
+          f"but no t_s column; add the time of every sample in s (t_s), or remove specimen.mass to analyse "
+          f"it quasi-statically")
+    return Recording(stem, specimen, lattice, description, sigma, extra, **samples, test=test, mass=mass)
 
 
 def _fmt(v: float) -> str:
@@ -336,6 +356,7 @@ def _check(rec: Recording, where: str) -> None:
     _need(isinstance(lat, Lattice), f"{where}: lattice is {lat!r}; expected a Lattice")
     _need(isinstance(spec, dict) and set(SPECIMEN_KEYS) <= set(spec) <= set(SPECIMEN_KEYS + SPECIMEN_OPTIONAL)
           and all(spec.get(k, 90.0 if k == "fiber_angle_deg" else None) == v for k, v in lat.spec().items())
+          and (rec.mass is None) == ("mass" not in spec)
           and float(spec.get("fiber_angle_deg", 90.0)) == lat.fiber_angle_deg,
           f"{where}: specimen {spec!r} does not match the lattice {lat.spec()}")
     _need(isinstance(rec.description, str), f"{where}: description is {rec.description!r}; expected a string")
@@ -351,6 +372,8 @@ def _check(rec: Recording, where: str) -> None:
     t = rec.t_s
     _need(t is None or (np.shape(t) == (n,) and np.isfinite(t).all() and (np.diff(t) > 0).all()),
           f"{where}: t_s must have shape ({n},), finite s, strictly increasing")
+    _need(rec.mass is None or t is not None, f"{where}: a recording with a mass (specimen.mass, dynamic) "
+          f"needs t_s, the time of every sample in s")
     nodes, nm = list(rec.tracked_nodes), lat.n_main
     _need(nodes == sorted(set(nodes)) and all(1 <= k <= nm for k in nodes),
           f"{where}: tracked_nodes {nodes} must be sorted unique node numbers in 1..{nm}")
@@ -368,7 +391,7 @@ def _check(rec: Recording, where: str) -> None:
 
 
 def make_recording(lattice: Lattice, u_mm, R_N, xy=None, t_s=None, sigma=None,
-                   description: str = "", extra_columns=None, test: LoadCase = BIAS) -> Recording:
+                   description: str = "", extra_columns=None, test: LoadCase = BIAS, mass=None) -> Recording:
     """Build a recording in memory (e.g. synthetic data); checks shapes.
 
     Parameters
@@ -385,6 +408,7 @@ def make_recording(lattice: Lattice, u_mm, R_N, xy=None, t_s=None, sigma=None,
     description : str -- free text.
     extra_columns : dict, optional -- name -> array (n,) of further columns (``Ea_Nmm``: N·mm).
     test : LoadCase -- the test (bias extension by default).
+    mass : Inertia, optional -- μ (g/mm) and m_p (g) of a dynamic test (``specimen.mass``; needs t_s).
     """
     where = "make_recording"
     _need(isinstance(lattice, Lattice), f"{where}: lattice is {lattice!r}; expected a Lattice")
@@ -398,8 +422,12 @@ def make_recording(lattice: Lattice, u_mm, R_N, xy=None, t_s=None, sigma=None,
         tracked = [k + 1 for k in range(lattice.n_main) if np.isfinite(xyv[:, k]).any()]
         xyv = xyv if tracked else None
     extra = {str(k): _arr(v, f"extra column {k!r}", where) for k, v in (extra_columns or {}).items()}
-    rec = Recording(None, lattice.spec(), lattice, description, dict(sigma or {}), {},
-                    t, u, R, xyv, tracked, extra, test=test)
+    from ..model.inertia import Inertia
+    _need(mass is None or isinstance(mass, Inertia), f"{where}: mass is {mass!r}; expected a "
+          "panto_mj.model.inertia.Inertia (line density g/mm, pivot mass g)")
+    spec = lattice.spec() if mass is None else {**lattice.spec(), "mass": mass.to_json()}
+    rec = Recording(None, spec, lattice, description, dict(sigma or {}), {},
+                    t, u, R, xyv, tracked, extra, test=test, mass=mass)
     _check(rec, where)
     rec.sigma = _check_sigma(rec.sigma, f"{where}: ")
     return rec

@@ -47,8 +47,8 @@ class Motion:
         dt = np.diff(t)
         if np.any(dt <= 0):
             k = int(np.flatnonzero(dt <= 0)[0])
-            raise InputError(f"motion table not increasing in time: row {k + 1} has t_s = {t[k + 1]!r} "
-                             f"after {t[k]!r} (times must strictly increase)")
+            raise InputError(f"motion table not increasing in time: row {k + 1} has t_s = {float(t[k + 1])!r} "
+                             f"after {float(t[k])!r} (times must strictly increase)")
         object.__setattr__(self, "t_s", t)
         object.__setattr__(self, "u_mm", u)
         object.__setattr__(self, "spline", CubicSpline(t, u, bc_type="not-a-knot"))

@@ -1,0 +1,83 @@
+"""The dynamic forward model: what the sheet with its mass predicts for a recording with ``specimen.mass``.
+
+A recording with ``specimen.mass`` (:mod:`panto_mj.io.recording`) is a dynamic
+test: its recorded travel u(t_s) is the grip motion (the not-a-knot cubic spline
+of the table, :class:`~panto_mj.model.motion.Motion`), and the reaction is
+predicted by the reference integrator (:func:`panto_mj.solve.dynamics.solve_dynamic`)
+on the model of a :class:`~panto_mj.model.params.ModelSpec` whose ``dynamics``
+carries the recording's mass and the damping parameters ``alpha`` (1/s) and
+``beta`` (s).  Effects act dynamically (their history families are stepped
+with the time steps).  Its Jacobian is taken by finite differences of solves
+(``analytic_jacobian`` is False).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import InputError
+from ..model.motion import Motion
+from ..model.params import ModelSpec
+from ..solve.dynamics import solve_dynamic
+from ..solve.prediction import Prediction
+from ..solve.sensitivity import SensitivityError
+
+__all__ = ["DynamicForward", "is_dynamic"]
+
+
+def is_dynamic(recording) -> bool:
+    """True for a recording analysed with inertia (it has ``specimen.mass``)."""
+    return getattr(recording, "mass", None) is not None
+
+
+class DynamicForward:
+    """Predicts a dynamic recording from parameter values (a, b, s, effect parameters, alpha, beta).
+
+    Parameters
+    ----------
+    recording : Recording
+        With ``t_s`` (s) and ``mass`` (``specimen.mass``).
+    spec : ModelSpec
+        Its ``dynamics`` gives the mass; defaults to the base model with the recording's mass.
+    substeps : int
+        Time steps per sample interval (the recording's sampling sets the output times; default 4:
+        the trapezoidal rule's frequency error (ωh)²/12 stays below 0.1 % up to modes sampled ten times
+        per period).
+    dt : float, optional
+        Largest time step, s (overrides ``substeps`` where the samples are further apart).
+    """
+
+    analytic_jacobian = False
+
+    def __init__(self, recording, spec: ModelSpec | None = None, substeps: int = 4, dt: float | None = None):
+        from ..model.dynamic import Dynamics
+        name = str(recording.path) if getattr(recording, "path", None) else "recording"
+        if recording.t_s is None:
+            raise InputError(f"{name}: a dynamic recording needs t_s (the time of every sample, s); "
+                             "without it, remove specimen.mass and fit it quasi-statically")
+        if not is_dynamic(recording) and (spec is None or spec.dynamics is None):
+            raise InputError(f"{name}: no specimen.mass; a dynamic analysis needs the line density and the pivot mass")
+        u = np.asarray(recording.u_mm, float)
+        umax = float(np.max(np.abs(u)))
+        if not umax > 0:
+            raise InputError(f"{name}: u_mm never leaves 0; nothing to fit")
+        self.rec = recording
+        self.spec = spec or ModelSpec(recording.lattice, u_max=umax, test=recording.test,
+                                      dynamics=Dynamics(recording.mass))
+        if self.spec.dynamics is None:
+            raise InputError(f"{name}: the model spec has no dynamics (mass and damping) for a dynamic recording")
+        self.motion = Motion(recording.t_s, u)
+        self.substeps, self.dt = substeps, dt
+
+    def predict(self, theta: dict, warm=None) -> Prediction:
+        """R (N) and main-node positions (mm) at the recording's samples for ``theta``."""
+        from .forward import ForwardError
+        model = self.spec.build(theta)
+        r = solve_dynamic(model, self.motion, dt=self.dt, substeps=self.substeps)
+        if not r.ok:
+            raise ForwardError(f"dynamic run failed: {r.message}")
+        extra = {"W_grip_Nmm": r.work, "T_kinetic_Nmm": r.kinetic, "V_stored_Nmm": r.stored,
+                 "D_Nmm": r.dissipated, **r.split}
+        return Prediction(r.R_N, r.xy, None, extra, theta={**self.spec.fixed, **theta})
+
+    def jacobian(self, theta, names, base=None, rel_step=None):
+        raise SensitivityError("the dynamic forward model has no analytic sensitivities: finite differences")
