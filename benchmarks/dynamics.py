@@ -15,7 +15,8 @@ Rows (targets of issue 20):
 * ``--with-20x3``: the same ramp-and-hold on 20×3 (the twin's comparison case), time at the
   same accuracy rule.
 
-Times are the best of ``--repeat`` runs (wall clock, one thread).  The twin engineer adds the
+Times are the best of ``--repeat`` runs, wall clock and CPU time of the process (one thread; on a
+shared machine the CPU time is the one to compare with the targets).  The twin engineer adds the
 MuJoCo rows (:func:`rows` returns this file's rows as dicts).
 """
 from __future__ import annotations
@@ -47,12 +48,14 @@ ACCURACY = 1e-4
 
 
 def _best(fn, repeat):
-    best, out = np.inf, None
+    """(best wall time, best CPU time of this process, result) over ``repeat`` runs, s."""
+    best, cpu, out = np.inf, np.inf, None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         best = min(best, time.perf_counter() - t0)
-    return best, out
+        cpu = min(cpu, time.process_time() - c0)
+    return best, cpu, out
 
 
 def reference_row(name, lattice, repeat, candidates=(1, 2, 3, 4, 6, 8)):
@@ -64,17 +67,17 @@ def reference_row(name, lattice, repeat, candidates=(1, 2, 3, 4, 6, 8)):
         err = float(np.max(np.abs(r.R_N - conv.R_N))) / Rm
         if err <= ACCURACY:
             break
-    sec, r = _best(lambda: solve_dynamic(m, MOTION, substeps=k), repeat)
+    sec, cpu, r = _best(lambda: solve_dynamic(m, MOTION, substeps=k), repeat)
     return {"case": name, "dofs": m.n, "steps": len(r.log), "newton": r.newton_loops, "accuracy": err,
-            "seconds": sec, "target_s": 2.0 if name.endswith("specimen") else None,
+            "seconds": sec, "cpu": cpu, "target_s": 2.0 if name.endswith("specimen") else None,
             "balance": float(np.max(np.abs(r.balance)) / max(r.work[-1], 1e-300))}
 
 
 def modes_row(repeat):
     m = with_dynamics(build_model(Lattice(60, 10, 13.0, 4)), SPECIMEN_INERTIA)
-    sec, r = _best(lambda: modes(m, 20), repeat)
+    sec, cpu, r = _best(lambda: modes(m, 20), repeat)
     return {"case": "modes 60x10, lowest 20", "dofs": m.n, "steps": None, "newton": None, "accuracy": None,
-            "seconds": sec, "target_s": 2.0, "balance": None, "f1_Hz": float(r.frequencies_Hz[0]),
+            "seconds": sec, "cpu": cpu, "target_s": 2.0, "balance": None, "f1_Hz": float(r.frequencies_Hz[0]),
             "f20_Hz": float(r.frequencies_Hz[-1])}
 
 
@@ -91,13 +94,13 @@ def main(argv=None):
     ap.add_argument("--with-20x3", action="store_true")
     args = ap.parse_args(argv)
     table = rows(args.repeat, args.with_20x3)
-    head = f"{'case':44s} {'dofs':>6s} {'steps':>6s} {'Newton':>7s} {'accuracy':>9s} {'balance':>9s} {'time s':>7s} {'target':>7s}"
+    head = f"{'case':44s} {'dofs':>6s} {'steps':>6s} {'Newton':>7s} {'accuracy':>9s} {'balance':>9s} {'wall s':>7s} {'cpu s':>7s} {'target':>7s}"
     print(head)
     print("-" * len(head))
     for r in table:
         fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
         print(f"{r['case']:44s} {r['dofs']:6d} {fmt(r['steps'], 'd'):>6s} {fmt(r['newton'], 'd'):>7s} "
-              f"{fmt(r['accuracy'], '.1e'):>9s} {fmt(r['balance'], '.1e'):>9s} {r['seconds']:7.2f} "
+              f"{fmt(r['accuracy'], '.1e'):>9s} {fmt(r['balance'], '.1e'):>9s} {r['seconds']:7.2f} {r['cpu']:7.2f} "
               f"{fmt(r['target_s'], '.1f'):>7s}")
     for r in table:
         if "f1_Hz" in r:

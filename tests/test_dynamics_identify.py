@@ -1,4 +1,5 @@
 """Dynamic recordings (specimen.mass) and identification of α, β (and a, b, s) from them (issue 20)."""
+import functools
 import json
 
 import numpy as np
@@ -21,11 +22,13 @@ TRUE = {"a": 6.5, "b": 2.0, "s": 2.2, "alpha": 300.0, "beta": 1e-5}   # lowest m
 SIGMA = 1e-4   # N
 
 
-def dynamic_recording(theta=TRUE, rows=(0.003, 0.004, 1e-4), seed=0, substeps=16):
+@functools.lru_cache(maxsize=4)
+def dynamic_recording(theta=None, rows=(0.003, 0.004, 1e-4), seed=0, substeps=16):
     """Ramp-and-hold data from the reference integrator at a 4x finer step than the fit uses, with noise.
 
     The fit's own time step (4 per sample) leaves a model error of about the noise (χ²/dof ≈ 1.6–1.9 at
     σ = 1e-4 N): the tolerance on α, β is 3 % besides 4 standard errors."""
+    theta = TRUE if theta is None else dict(theta)
     mo = ramp_and_hold(2.0, *rows)
     m = with_dynamics(build_model(LAT, (theta["a"], theta["b"], theta["s"]), u_max=2.0), SPECIMEN_INERTIA,
                       Damping(theta["alpha"], theta["beta"]))

@@ -186,6 +186,7 @@ class _System:
         self.kind_an = [i for i, f in enumerate(fams) if isinstance(f, Angle) and type(f).evaluate is Angle.evaluate]
         self.other = [i for i in range(len(fams)) if i not in self.kind_ax and i not in self.kind_an]
         self.unit = _Unit()
+        self.coords = [f.coords for f in fams]           # the topology does not change during a run
         self.k0 = {}
         for i in self.kind_ax + self.kind_an:
             f = fams[i]
@@ -217,7 +218,7 @@ class _System:
                 h_el[i] = (d2e[:, None, None] * GG + de[:, None, None] * W).reshape(len(x), -1)
             mm = G.shape[1]
             if beta and i in self.k0:
-                v = V[f.coords]
+                v = V[self.coords[i]]
                 bk = beta * self.k0[i]
                 rate = np.einsum("ni,ni->n", G, v)
                 fb_el[i] = (bk * rate)[:, None] * G
@@ -260,7 +261,7 @@ class _System:
             e, g, H = f.evaluate(X, tangent)
             split[f.kind] = split.get(f.kind, 0.0) + float(np.sum(e))
             g_el[i], h_el[i] = g, H
-            c = f.coords
+            c = self.coords[i]
             mm = c.shape[1]
             part = self.kv.parts[i]
             if beta and part is not None and part[0] == "tie":
@@ -411,6 +412,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
     M, alpha = S.M, S.alpha
     Mqq, mqu, muu = M.qq, M.qu, M.uu
     Mdata = S.pattern_data(Mqq)
+    Mop = Mqq.toarray() if m.n <= 400 else Mqq          # a dense product is faster for small sheets
     tt = motion.t_s
     nrow = len(tt)
     umax = m.u_max
@@ -489,7 +491,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
             o = S.evaluate(qk, lam1, xd, tangent)
             ev = _Ev(o["R_int"], o["split"], o["s"], o.get("Kdata"))
             fb = o["fb"]
-            r = (Mqq @ ak + mqu * udd1 + alpha * (Mqq @ vk + mqu * ud1) + S.to_free(fb) + ev.s)
+            r = (Mop @ (ak + alpha * vk) + mqu * (udd1 + alpha * ud1) + S.to_free(fb) + ev.s)
             return [ak, vk, o["X"], xd, ev, fb, o.get("Cdata"), o.get("Ddata"), r]
 
         # Newton with the exact tangent; after a correction the residual is evaluated first (cheap) and
