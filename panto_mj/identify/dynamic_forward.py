@@ -47,6 +47,7 @@ class DynamicForward:
     """
 
     analytic_jacobian = False
+    dynamic = True
 
     def __init__(self, recording, spec: ModelSpec | None = None, substeps: int = 4, dt: float | None = None):
         from ..model.dynamic import Dynamics

@@ -428,11 +428,20 @@ def _single_precision(J, r, chans, n_recs, free, th, estimated):
 
 
 def _forward_for(forward, rec, spec):
-    """The forward model of one recording: the dynamic one for a spec with mass when the default is asked."""
-    if getattr(spec, "dynamics", None) is not None and forward is Forward:
+    """The forward model of one recording.
+
+    For a spec with mass (a dynamic recording) a quasi-static reference forward model (``Forward`` or a
+    subclass that keeps its ``predict``, e.g. discovery's coarse-grid one) is replaced by the dynamic reference one; another forward
+    model must say it predicts dynamics (class attribute ``dynamic = True``), else it is refused.
+    """
+    if getattr(spec, "dynamics", None) is None or getattr(forward, "dynamic", False):
+        return forward(rec, spec)
+    if isinstance(forward, type) and issubclass(forward, Forward) and forward.predict is Forward.predict:
         from .dynamic_forward import DynamicForward
         return DynamicForward(rec, spec)
-    return forward(rec, spec)
+    raise InputError(f"{getattr(rec, 'path', None) or 'a recording'} is dynamic (specimen.mass) but the forward "
+                     f"model {getattr(forward, '__name__', forward)!r} predicts quasi-static tests; use the "
+                     "reference model (panto-mj fit --model reference)")
 
 
 def _dynamic_specs(recs, spec):
