@@ -161,3 +161,34 @@ def test_bad_dynamic_input():
         Damping(-1.0, 0.0)
     with pytest.raises(InputError, match="dt"):
         solve_dynamic(with_dynamics(m, SPECIMEN_INERTIA), mo, dt=-1.0)
+
+
+@pytest.mark.parametrize("effect", [None, PivotFriction(), PivotViscosity()])
+def test_one_pass_evaluation_equals_model_and_dashpots_and_its_tangent_is_exact(effect):
+    """The integrator's fused evaluation = Model.evaluate + KelvinVoigt.forces, and the damping tangent
+    ∂f_β/∂x at fixed rates matches central differences."""
+    from panto_mj.solve.dynamics import _System
+    m0 = build_model(Lattice(4, 1, 10.0, 2), u_max=2.0)
+    if effect is not None:
+        m0 = effect.apply(m0, {"c_visc": 1e-3, "tau_f": 0.004})
+    m = with_dynamics(m0, SPECIMEN_INERTIA, Damping(10.0, 3e-5))
+    for f in m.families:
+        if hasattr(f, "begin_step"):
+            f.begin_step(m.X0, 1e-4)
+    S = _System(m)
+    rng = np.random.default_rng(0)
+    q, xd = 0.05 * rng.normal(size=m.n), rng.normal(size=m.dof.size)
+    o = S.evaluate(q, 0.3, xd, True)
+    ev = m.evaluate(q, 0.3)
+    fb, C, D = S.damping_forces(m.positions(q, 0.3), xd, True)
+    assert np.allclose(o["s"], ev.s, rtol=1e-12, atol=1e-13) and o["R_int"] == pytest.approx(ev.R, rel=1e-12)
+    assert np.allclose(o["Kdata"], ev.K.data, rtol=1e-12, atol=1e-12)
+    assert np.allclose(o["fb"], fb, atol=1e-16) and np.allclose(o["Cdata"], C) and np.allclose(o["Ddata"], D)
+    Dm = S.matrix(o["Ddata"]).toarray()
+    h = 1e-6
+    for j in rng.choice(m.n, 5, replace=False):
+        e = np.zeros(m.n)
+        e[j] = h
+        fp = S.to_free(S.evaluate(q + e, 0.3, xd, False)["fb"])
+        fm = S.to_free(S.evaluate(q - e, 0.3, xd, False)["fb"])
+        assert np.allclose((fp - fm) / (2 * h), Dm[:, j], rtol=1e-5, atol=1e-9 * np.abs(Dm).max())

@@ -1,8 +1,6 @@
 """``panto-mj reference --dynamic``: the reference Newmark integration along a prescribed u(t)."""
 from __future__ import annotations
 
-import numpy as np
-
 from ._common import UserError, print_table
 from ._dynamic import damping_from_args, inertia_from_args, motion_from_args
 

@@ -342,14 +342,12 @@ class _System:
 
     def stored(self, split, X):
         """Elastic energy (N·mm): every family but the dissipative ones, plus Prandtl elements' spring."""
-        fams = self.model.families
-        e = sum(v for k, v in split.items())
+        e = sum(split.values())
         if self.diss:
             terms = self.model.family_terms(X, False, self.diss)
             for i, (ei, _, _) in zip(self.diss, terms):
                 if i not in self.elastic_diss:
                     e -= float(ei.sum())
-        del fams
         return e
 
 
