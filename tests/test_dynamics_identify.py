@@ -133,3 +133,31 @@ def test_dynamic_forward_errors():
     rec = make_recording(LAT, [0.0, 1.0, 2.0], [0.0, 0.1, 0.2])
     with pytest.raises(ValueError, match="t_s"):
         DynamicForward(rec)
+
+
+def test_dynamic_sensitivities_match_central_differences():
+    """Forward sensitivities of the Newmark steps (a, b, s, α, β) = central differences of solves, R and xy."""
+    rec = dynamic_recording()
+    fw = DynamicForward(rec, ModelSpec(LAT, u_max=2.0, dynamics=Dynamics(SPECIMEN_INERTIA)), substeps=2)
+    th = dict(TRUE)
+    base = fw.predict(th)
+    names = ["a", "b", "s", "alpha", "beta"]
+    sens = fw.jacobian(th, names, base)
+    for j, nm in enumerate(names):
+        h = 1e-5 * th[nm]
+        pp, pm = fw.predict({**th, nm: th[nm] + h}), fw.predict({**th, nm: th[nm] - h})
+        dR = (pp.R - pm.R) / (2 * h)
+        dxy = (pp.xy - pm.xy) / (2 * h)
+        assert np.max(np.abs(sens.R[:, j] - dR)) < 1e-5 * np.max(np.abs(dR)), nm
+        assert np.max(np.abs(sens.xy[..., j] - dxy)) < 1e-5 * np.max(np.abs(dxy)), nm
+
+
+def test_history_effects_fall_back_to_finite_differences():
+    from panto_mj.model.effects import PivotViscosity
+    from panto_mj.solve.sensitivity import SensitivityError
+    rec = dynamic_recording()
+    spec = ModelSpec(LAT, u_max=2.0, effects=[PivotViscosity()], dynamics=Dynamics(SPECIMEN_INERTIA))
+    fw = DynamicForward(rec, spec, substeps=1)
+    th = {**TRUE, "c_visc": 0.01}
+    with pytest.raises(SensitivityError):
+        fw.jacobian(th, ["a", "c_visc"], fw.predict(th))

@@ -8,7 +8,9 @@ on the model of a :class:`~panto_mj.model.params.ModelSpec` whose ``dynamics``
 carries the recording's mass and the damping parameters ``alpha`` (1/s) and
 ``beta`` (s).  Effects act dynamically (their history families are stepped
 with the time steps).  Its Jacobian is taken by finite differences of solves
-(``analytic_jacobian`` is False).
+(for a, b, s, α, β of a model without history effects: forward sensitivities of the
+Newmark steps, :mod:`panto_mj.solve.dynamic_sensitivity`; otherwise ``jacobian`` raises
+SensitivityError and the fit takes finite differences of solves).
 """
 from __future__ import annotations
 
@@ -19,7 +21,6 @@ from ..model.motion import Motion
 from ..model.params import ModelSpec
 from ..solve.dynamics import solve_dynamic
 from ..solve.prediction import Prediction
-from ..solve.sensitivity import SensitivityError
 
 __all__ = ["DynamicForward", "is_dynamic"]
 
@@ -46,7 +47,7 @@ class DynamicForward:
         Largest time step, s (overrides ``substeps`` where the samples are further apart).
     """
 
-    analytic_jacobian = False
+    analytic_jacobian = True
     dynamic = True
 
     def __init__(self, recording, spec: ModelSpec | None = None, substeps: int = 4, dt: float | None = None):
@@ -78,7 +79,12 @@ class DynamicForward:
             raise ForwardError(f"dynamic run failed: {r.message}")
         extra = {"W_grip_Nmm": r.work, "T_kinetic_Nmm": r.kinetic, "V_stored_Nmm": r.stored,
                  "D_Nmm": r.dissipated, **r.split}
-        return Prediction(r.R_N, r.xy, None, extra, theta={**self.spec.fixed, **theta})
+        return Prediction(r.R_N, r.xy, r, extra, theta={**self.spec.fixed, **theta})
 
     def jacobian(self, theta, names, base=None, rel_step=None):
-        raise SensitivityError("the dynamic forward model has no analytic sensitivities: finite differences")
+        """dR/dθ, dxy/dθ at the samples (:func:`panto_mj.solve.dynamic_sensitivity.dynamic_jacobian`)."""
+        from ..solve.dynamic_sensitivity import dynamic_jacobian
+        th = {**self.spec.fixed, **theta}
+        if base is None or not hasattr(base.states, "steps"):
+            base = self.predict(theta)
+        return dynamic_jacobian(self.spec.build(th), th, names, base.states)

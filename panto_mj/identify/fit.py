@@ -309,7 +309,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     def jac_sens(x, base):
         """∂r/∂x from the forward sensitivities: dr/dθ (per channel, /σ) times dθ/dx (θ for log-parameters)."""
         th = th_of(x)
-        sens = [f.jacobian(th, names, b) for f, b in zip(fwds, base)]
+        sens = [_jacobian_of(f, th, names, b) for f, b in zip(fwds, base)]
         counter["sensitivities"] += len(fwds)
         dth_dx = np.array([th[p.name] if p.log else 1.0 for p in free])
         J = np.concatenate([_sens_values(c, sens[c.rec]) / sig[id(c)] for c in chans]) * dth_dx
@@ -425,6 +425,22 @@ def _single_precision(J, r, chans, n_recs, free, th, estimated):
         out.append({"stderr": {q.name: (th[q.name] * v if q.log else v) for q, v in zip(free, sd)},
                     "corr": corr})
     return out
+
+
+def _jacobian_of(fwd, theta, names, base):
+    """``fwd.jacobian`` for the names its spec has; zero columns for the others (e.g. alpha, beta of a
+    joint fit for a quasi-static recording, whose prediction does not depend on them)."""
+    known = {p.name for p in fwd.spec.params}
+    own = [nm for nm in names if nm in known]
+    if len(own) == len(names):
+        return fwd.jacobian(theta, names, base)
+    sub = fwd.jacobian({k: v for k, v in theta.items() if k in known}, own, base)
+    R = np.zeros(sub.R.shape[:-1] + (len(names),))
+    xy = np.zeros(sub.xy.shape[:-1] + (len(names),))
+    for j, nm in enumerate(own):
+        R[..., names.index(nm)] = sub.R[..., j]
+        xy[..., names.index(nm)] = sub.xy[..., j]
+    return type(sub)(list(names), R, xy, None)
 
 
 def _forward_for(forward, rec, spec):

@@ -70,14 +70,18 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
     -------
     list of (χ², θ) sorted by χ² (–, dict); points whose solve failed are left out.
     """
-    from .fit import SOLVE_ERRORS, recording_specs
-    fwds = [forward(r, sp) for r, sp in zip(recs, recording_specs(recs, spec)[1])]
+    from .fit import SOLVE_ERRORS, _default, _forward_for, recording_specs
+    tmpl, specs = recording_specs(recs, spec)
+    fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     free = {p.name: p for p in spec.free_params}
+    # parameters the recordings add (alpha, beta of a dynamic recording) start where a fit starts
+    extra = {p.name: _default(p) for p in tmpl.free_params if p.name not in free}
     fixed_scale = [k for k in spec.fixed if k in ("a", "b", "s")]
     sR, sx = sigma.get("R_N", 1.0), sigma.get("xy_mm", 1.0)
     scored = []
     for th in starts:
         th = {k: float(np.clip(v, free[k].lower * 1.01, free[k].upper / 1.01)) for k, v in th.items()}
+        th = {**extra, **th}
         try:
             preds = [f.predict(th) for f in fwds]
         except SOLVE_ERRORS:
@@ -97,7 +101,7 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
                 chi2 += float(np.nansum(d * d))
         if not np.isfinite(chi2):
             continue
-        scaled = {k: (v * c if scalable(free[k]) else v) for k, v in th.items()}
+        scaled = {k: (v * c if k in free and scalable(free[k]) else v) for k, v in th.items()}
         scaled = {k: float(np.clip(v, free[k].lower * 1.01, free[k].upper / 1.01)) for k, v in scaled.items()}
         scored.append((chi2, scaled))
     scored.sort(key=lambda t: t[0])

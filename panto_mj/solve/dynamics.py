@@ -125,6 +125,9 @@ class DynamicResult:
     log: list = field(default_factory=list)
     seconds: float = 0.0
     n_rows: int = 0
+    steps: list = field(default_factory=list, repr=False)     # per step (t, h, λ, u̇, ü, q, q̇, q̈)
+    row_end: list = field(default_factory=list, repr=False)   # step index that ends each row (−1: the start)
+    start: tuple = None                                        # (t₀, u₀, u̇₀, ü₀, quasi-static start?)
 
     @property
     def dissipated(self) -> np.ndarray:
@@ -276,6 +279,7 @@ class _System:
         gfull = np.bincount(m._gcoords, np.concatenate([g.ravel() for g in g_el]), minlength=m.dof.size)
         out = {"X": X, "split": split, "s": self.to_free(gfull), "R_int": float(self.ub @ gfull),
                "fb": np.bincount(m._gcoords, np.concatenate([g.ravel() for g in fb_el]), minlength=m.dof.size)}
+        out["elements"] = dict(g=g_el, fb=fb_el, h=h_el, C=C_el, D=D_el)   # per family, for sensitivities
         if tangent:
             out["Kdata"] = self.assemble(h_el)
             out["Cdata"] = self.assemble(C_el)
@@ -469,6 +473,8 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
 
     record(0, ev, X, xd)
     log = []
+    states = []                                  # per step (t, h, λ, u̇, ü, q, q̇, q̈), for sensitivities
+    row_end = [-1]                               # index in ``states`` of the step that ends each row
     status, message, done = DynStatus.COMPLETED, "", 1
 
     def one_step(h, depth=0):
@@ -544,6 +550,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
         state.update(q=qk, v=vk, a=ak, t=t1, u=u1, R=R1, X=X, Fd=Fd, Fe=S.family_force(X) if S.diss else Fe,
                      Ve=Ve)
         log.append(DynamicStep(t1, h, it, res))
+        states.append((t1, h, lam1, ud1, udd1, qk, vk, ak))
         if S.diss:
             o = S.evaluate(qk, lam1, xd, False)
             ev = _Ev(o["R_int"], o["split"], o["s"], None)
@@ -558,13 +565,15 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
                 ev, X, xd = one_step(h)
             state["t"] = float(tt[i])                     # no drift of the table's times
             record(i, ev, X, xd)
+            row_end.append(len(states) - 1)
             done = i + 1
     except DynamicError as exc:
         status, message = DynStatus.NEWTON_FAILED, str(exc)
     return DynamicResult(t_s=tt.copy(), u_mm=motion.u_mm.copy(), R_N=out["R"], work=out["W"], kinetic=out["T"],
                          stored=out["V"], dissipated_damping=out["Dd"], dissipated_effects=out["De"], xy=out["xy"],
                          q=out["q"], v=out["v"], split=split, status=status, message=message, log=log,
-                         seconds=time.perf_counter() - t0, n_rows=done)
+                         seconds=time.perf_counter() - t0, n_rows=done, steps=states, row_end=row_end,
+                         start=(tt[0], u0, ud0, udd0, q0 is None and v0 is None))
 
 
 def _elastic_diss_energy(S, X):
