@@ -73,9 +73,9 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
     from .fit import SOLVE_ERRORS, _default, _forward_for, recording_specs
     tmpl, specs = recording_specs(recs, spec)
     fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
-    free = {p.name: p for p in spec.free_params}
     # parameters the recordings add (alpha, beta of a dynamic recording) start where a fit starts
-    extra = {p.name: _default(p) for p in tmpl.free_params if p.name not in free}
+    extra = {p.name: _default(p) for p in tmpl.free_params if p.name not in {q.name for q in spec.free_params}}
+    free = {p.name: p for p in tmpl.free_params if p.name in extra or p in spec.free_params}
     fixed_scale = [k for k in spec.fixed if k in ("a", "b", "s")]
     sR, sx = sigma.get("R_N", 1.0), sigma.get("xy_mm", 1.0)
     scored = []
