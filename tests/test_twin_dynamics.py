@@ -298,6 +298,9 @@ def test_cli_generate_and_simulate_dynamic(tmp_path, capsys):
     assert head[:3] == ["t_s", "u_mm", "R_N"] and "T_kinetic_Nmm" in head and "D_dissipated_Nmm" in head
     meta = json.loads((tmp_path / "sim.json").read_text())
     assert meta["specimen"]["mass"] == {"line_density_g_per_mm": 0.00101, "pivot_mass_g": 0.00128}
+    from panto_mj.io.recording import read_recording
+    rec = read_recording(out)
+    assert rec.mass == Inertia(0.00101, 0.00128) and rec.t_s is not None and len(rec.t_s) == 31
     rec_head = (tmp_path / "sim.csv").read_text().splitlines()[0].split(",")
     assert rec_head[:3] == ["t_s", "u_mm", "R_N"]
     # errors a user can fix: a quasi-static twin, no motion, a bad table
@@ -307,6 +310,8 @@ def test_cli_generate_and_simulate_dynamic(tmp_path, capsys):
     assert "no mass" in capsys.readouterr().err
     assert main(["simulate", str(xml), "--dynamic", "--out", str(out)]) == 2
     assert "--motion" in capsys.readouterr().err
+    assert main(["simulate", str(xml), "--dynamic", "--motion", str(tmp_path / "none.csv"), "--out", str(out)]) == 2
+    assert "no such file" in capsys.readouterr().err
     bad = tmp_path / "bad.csv"
     bad.write_text("t_s,u_mm\n0,0\n0.002,0.1\n0.001,0.2\n0.003,0.3\n")
     assert main(["simulate", str(xml), "--dynamic", "--motion", str(bad), "--out", str(out)]) == 2

@@ -6,7 +6,7 @@ from pathlib import Path
 from ._common import UserError
 from ..io.recording import write_recording
 from ._common import add_rupture_args, print_table, rupture_criteria_from_args
-from ._dynamic import add_dynamic_args, run_dynamic
+from ._dynamic_twin import add_dynamic_args, run_dynamic
 
 # defaults of panto_mj.twin.quasistatic.SimOptions (not imported here: it loads MuJoCo)
 TOL_N, MAX_STEPS, TAU_S = 1e-6, 500, 3e-5

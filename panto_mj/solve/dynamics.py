@@ -125,6 +125,9 @@ class DynamicResult:
     log: list = field(default_factory=list)
     seconds: float = 0.0
     n_rows: int = 0
+    steps: list = field(default_factory=list, repr=False)     # per step (t, h, λ, u̇, ü, q, q̇, q̈)
+    row_end: list = field(default_factory=list, repr=False)   # step index that ends each row (−1: the start)
+    start: tuple = None                                        # (t₀, u₀, u̇₀, ü₀, quasi-static start?)
 
     @property
     def dissipated(self) -> np.ndarray:
@@ -186,6 +189,7 @@ class _System:
         self.kind_an = [i for i, f in enumerate(fams) if isinstance(f, Angle) and type(f).evaluate is Angle.evaluate]
         self.other = [i for i in range(len(fams)) if i not in self.kind_ax and i not in self.kind_an]
         self.unit = _Unit()
+        self.coords = [f.coords for f in fams]           # the topology does not change during a run
         self.k0 = {}
         for i in self.kind_ax + self.kind_an:
             f = fams[i]
@@ -217,7 +221,7 @@ class _System:
                 h_el[i] = (d2e[:, None, None] * GG + de[:, None, None] * W).reshape(len(x), -1)
             mm = G.shape[1]
             if beta and i in self.k0:
-                v = V[f.coords]
+                v = V[self.coords[i]]
                 bk = beta * self.k0[i]
                 rate = np.einsum("ni,ni->n", G, v)
                 fb_el[i] = (bk * rate)[:, None] * G
@@ -260,7 +264,7 @@ class _System:
             e, g, H = f.evaluate(X, tangent)
             split[f.kind] = split.get(f.kind, 0.0) + float(np.sum(e))
             g_el[i], h_el[i] = g, H
-            c = f.coords
+            c = self.coords[i]
             mm = c.shape[1]
             part = self.kv.parts[i]
             if beta and part is not None and part[0] == "tie":
@@ -275,6 +279,7 @@ class _System:
         gfull = np.bincount(m._gcoords, np.concatenate([g.ravel() for g in g_el]), minlength=m.dof.size)
         out = {"X": X, "split": split, "s": self.to_free(gfull), "R_int": float(self.ub @ gfull),
                "fb": np.bincount(m._gcoords, np.concatenate([g.ravel() for g in fb_el]), minlength=m.dof.size)}
+        out["elements"] = dict(g=g_el, fb=fb_el, h=h_el, C=C_el, D=D_el)   # per family, for sensitivities
         if tangent:
             out["Kdata"] = self.assemble(h_el)
             out["Cdata"] = self.assemble(C_el)
@@ -341,14 +346,12 @@ class _System:
 
     def stored(self, split, X):
         """Elastic energy (N·mm): every family but the dissipative ones, plus Prandtl elements' spring."""
-        fams = self.model.families
-        e = sum(v for k, v in split.items())
+        e = sum(split.values())
         if self.diss:
             terms = self.model.family_terms(X, False, self.diss)
             for i, (ei, _, _) in zip(self.diss, terms):
                 if i not in self.elastic_diss:
                     e -= float(ei.sum())
-        del fams
         return e
 
 
@@ -411,6 +414,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
     M, alpha = S.M, S.alpha
     Mqq, mqu, muu = M.qq, M.qu, M.uu
     Mdata = S.pattern_data(Mqq)
+    Mop = Mqq.toarray() if m.n <= 400 else Mqq          # a dense product is faster for small sheets
     tt = motion.t_s
     nrow = len(tt)
     umax = m.u_max
@@ -469,6 +473,8 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
 
     record(0, ev, X, xd)
     log = []
+    states = []                                  # per step (t, h, λ, u̇, ü, q, q̇, q̈), for sensitivities
+    row_end = [-1]                               # index in ``states`` of the step that ends each row
     status, message, done = DynStatus.COMPLETED, "", 1
 
     def one_step(h, depth=0):
@@ -489,7 +495,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
             o = S.evaluate(qk, lam1, xd, tangent)
             ev = _Ev(o["R_int"], o["split"], o["s"], o.get("Kdata"))
             fb = o["fb"]
-            r = (Mqq @ ak + mqu * udd1 + alpha * (Mqq @ vk + mqu * ud1) + S.to_free(fb) + ev.s)
+            r = (Mop @ (ak + alpha * vk) + mqu * (udd1 + alpha * ud1) + S.to_free(fb) + ev.s)
             return [ak, vk, o["X"], xd, ev, fb, o.get("Cdata"), o.get("Ddata"), r]
 
         # Newton with the exact tangent; after a correction the residual is evaluated first (cheap) and
@@ -544,6 +550,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
         state.update(q=qk, v=vk, a=ak, t=t1, u=u1, R=R1, X=X, Fd=Fd, Fe=S.family_force(X) if S.diss else Fe,
                      Ve=Ve)
         log.append(DynamicStep(t1, h, it, res))
+        states.append((t1, h, lam1, ud1, udd1, qk, vk, ak))
         if S.diss:
             o = S.evaluate(qk, lam1, xd, False)
             ev = _Ev(o["R_int"], o["split"], o["s"], None)
@@ -558,13 +565,15 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
                 ev, X, xd = one_step(h)
             state["t"] = float(tt[i])                     # no drift of the table's times
             record(i, ev, X, xd)
+            row_end.append(len(states) - 1)
             done = i + 1
     except DynamicError as exc:
         status, message = DynStatus.NEWTON_FAILED, str(exc)
     return DynamicResult(t_s=tt.copy(), u_mm=motion.u_mm.copy(), R_N=out["R"], work=out["W"], kinetic=out["T"],
                          stored=out["V"], dissipated_damping=out["Dd"], dissipated_effects=out["De"], xy=out["xy"],
                          q=out["q"], v=out["v"], split=split, status=status, message=message, log=log,
-                         seconds=time.perf_counter() - t0, n_rows=done)
+                         seconds=time.perf_counter() - t0, n_rows=done, steps=states, row_end=row_end,
+                         start=(tt[0], u0, ud0, udd0, q0 is None and v0 is None))
 
 
 def _elastic_diss_energy(S, X):

@@ -193,12 +193,13 @@ class DynTwinResult:
                 fh.write(",".join(f"{v:.10g}" for v in row) + "\n")
 
     def to_recording(self, description: str = ""):
-        """A :class:`panto_mj.io.recording.Recording` with ``t_s`` and the energy columns."""
+        """A :class:`panto_mj.io.recording.Recording` with ``t_s``, ``specimen.mass`` and the energy columns."""
         from ..io.recording import make_recording
         from .read import twin_test
+        from ..model.inertia import Inertia
         test = twin_test(self.twin)
         return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R_N,
-                              xy=self.xy, t_s=self.t_s, test=test,
+                              xy=self.xy, t_s=self.t_s, test=test, mass=Inertia.from_json(self.twin.meta["mass"]),
                               description=description or "MuJoCo dynamic simulation (panto_mj)",
                               extra_columns={"T_kinetic_Nmm": self.kinetic, "V_stored_Nmm": self.stored,
                                              "D_dissipated_Nmm": self.dissipated, "W_grip_Nmm": self.work})
