@@ -353,3 +353,23 @@ def test_too_long_a_step_is_reported_unstable():
     res = simulate_dynamic(m, ramp_and_hold(1.0, 0.002, 0.002, 1e-4), DynTwinOptions(timestep_s=4 * h))
     assert not res.ok and "courant" in res.message
     assert np.isnan(res.R_N[-1])
+
+
+def test_pivot_viscosity_acts_in_the_dynamic_twin():
+    """Pivot viscosity (tendon damping c of the effects library) keeps acting in dynamics: MuJoCo's R(t)
+    approaches the reference's as the reference's step is refined (its viscous increments are backward
+    Euler: first order), within 2.5e-3 of max |R| of the first-order extrapolated reference."""
+    from panto_mj.model.effects.pivot_viscosity import PivotViscosity
+    from panto_mj.solve.dynamics import solve_dynamic
+    model = PivotViscosity().apply(build_model(paper_specimen(), ABS), {"c_visc": 1e-3})
+    motion = ramp_and_hold(0.5, 0.005, 0.005, 1e-4)
+    m = dynamic_spec(model, SPECIMEN_INERTIA, Damping()).compile()
+    res = simulate_dynamic(m, motion)
+    assert res.ok and res.dissipated[-1] > 0
+    md = with_dynamics(model, SPECIMEN_INERTIA, Damping())
+    R = {s: solve_dynamic(md, motion, substeps=s).R_N for s in (4, 8, 16)}
+    scale = np.max(np.abs(R[16]))
+    err = [np.max(np.abs(res.R_N - R[s])) / scale for s in (4, 8, 16)]
+    assert err[0] > err[1] > err[2]
+    assert np.max(np.abs(res.R_N - (2 * R[16] - R[8]))) / scale < 2.5e-3
+    assert np.max(np.abs(res.balance)) < 1e-3 * res.work[-1]
