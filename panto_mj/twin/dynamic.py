@@ -50,39 +50,27 @@ response's velocity field for u̇(t₀) (the grip must start at u(t₀) = 0).
 from __future__ import annotations
 
 import copy
-import enum
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-import scipy.sparse.linalg as spla
 
 from ..model.motion import Motion
+from .dynamic_result import DynTwinResult, DynTwinStatus
+from .dynamic_spectrum import (INTEGRATOR_NAMES, STABILITY, choose_timestep, fixed_tendon_jacobian, omega_max,
+                               sheet_mass, twin_modes)
 from .read import Twin, qpos_from_positions, read_twin
-from .spectrum import twin_stiffness
 
 __all__ = ["DynTwinOptions", "DynTwinStatus", "DynTwinResult", "DynTwinError", "simulate_dynamic",
            "omega_max", "choose_timestep", "DynamicTwin", "twin_modes"]
-
-_STABILITY = {"euler": 2.0, "implicitfast": 2.0, "implicit": 2.0, "rk4": 2.8, "discrete": math.inf}
-_NAMES = {int(mujoco.mjtIntegrator.mjINT_EULER): "euler", int(mujoco.mjtIntegrator.mjINT_RK4): "rk4",
-          int(mujoco.mjtIntegrator.mjINT_IMPLICIT): "implicit",
-          int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST): "implicitfast",
-          int(mujoco.mjtIntegrator.mjINT_DISCRETE): "discrete"}
-
 
 _BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)
 
 
 class DynTwinError(ValueError):
     """A dynamic twin run cannot start (no mass, bad motion, bad option); the message says what to do."""
-
-
-class DynTwinStatus(enum.Enum):
-    COMPLETED = "completed"
-    UNSTABLE = "unstable"         # the state became non-finite: use a smaller --courant
 
 
 @dataclass(frozen=True)
@@ -124,8 +112,8 @@ class DynTwinOptions:
     alpha: float | None = None
 
     def __post_init__(self):
-        if self.integrator is not None and self.integrator not in _STABILITY:
-            raise DynTwinError(f"integrator = {self.integrator!r}: use one of {', '.join(_STABILITY)}")
+        if self.integrator is not None and self.integrator not in STABILITY:
+            raise DynTwinError(f"integrator = {self.integrator!r}: use one of {', '.join(STABILITY)}")
         if self.timestep_s is not None and not (np.isfinite(self.timestep_s) and self.timestep_s > 0):
             raise DynTwinError(f"timestep_s = {self.timestep_s!r}: must be a finite number > 0 (s)")
         if not 0 < self.courant < 1:
@@ -141,127 +129,6 @@ class DynTwinOptions:
             raise DynTwinError(f"constraint_compliance = {self.constraint_compliance!r}: must be in (0, 1]")
         if self.alpha is not None and not (np.isfinite(self.alpha) and self.alpha >= 0):
             raise DynTwinError(f"alpha = {self.alpha!r}: must be a finite number ≥ 0 (1/s)")
-
-
-@dataclass
-class DynTwinResult:
-    """A dynamic MuJoCo run at the motion table's times (n rows).
-
-    ``t_s`` (s), ``u_mm`` (mm: the grip's actual travel), ``R_N`` (N), energies (N·mm)
-    ``work``, ``kinetic``, ``stored``, ``dissipated``, ``balance``; ``xy`` (n, n_main, 2)
-    main-node positions (mm); ``steps``, ``timestep_s`` (the largest step), ``integrator``,
-    ``seconds`` (wall time of the stepping), ``status``, ``message``.
-    """
-
-    t_s: np.ndarray
-    u_mm: np.ndarray
-    R_N: np.ndarray
-    work: np.ndarray
-    kinetic: np.ndarray
-    stored: np.ndarray
-    dissipated: np.ndarray
-    xy: np.ndarray
-    steps: int
-    timestep_s: float
-    integrator: str
-    seconds: float
-    status: DynTwinStatus
-    message: str = ""
-    twin: Twin | None = field(default=None, repr=False)
-    X: np.ndarray | None = field(default=None, repr=False)
-
-    @property
-    def balance(self) -> np.ndarray:
-        """W − (T − T₀) − (V − V₀) − D, N·mm: zero up to the integration error (T₀, V₀ the start's energies)."""
-        return self.work - (self.kinetic - self.kinetic[0]) - (self.stored - self.stored[0]) - self.dissipated
-
-    @property
-    def ok(self) -> bool:
-        return self.status is DynTwinStatus.COMPLETED
-
-    def columns(self) -> dict:
-        """CSV columns: t_s, u_mm, R_N first, then the energies (N·mm)."""
-        return {"t_s": self.t_s, "u_mm": self.u_mm, "R_N": self.R_N, "T_kinetic_Nmm": self.kinetic,
-                "V_stored_Nmm": self.stored, "D_dissipated_Nmm": self.dissipated, "W_grip_Nmm": self.work,
-                "balance_Nmm": self.balance}
-
-    def write_csv(self, path) -> None:
-        cols = self.columns()
-        with open(path, "w") as fh:
-            fh.write(",".join(cols) + "\n")
-            for row in zip(*cols.values()):
-                fh.write(",".join(f"{v:.10g}" for v in row) + "\n")
-
-    def to_recording(self, description: str = ""):
-        """A :class:`panto_mj.io.recording.Recording` with ``t_s``, ``specimen.mass`` and the energy columns."""
-        from ..io.recording import make_recording
-        from .read import twin_test
-        from ..model.inertia import Inertia
-        test = twin_test(self.twin)
-        return make_recording(test.lattice(self.twin.lattice).with_grips("both"), self.u_mm, self.R_N,
-                              xy=self.xy, t_s=self.t_s, test=test, mass=Inertia.from_json(self.twin.meta["mass"]),
-                              description=description or "MuJoCo dynamic simulation (panto_mj)",
-                              extra_columns={"T_kinetic_Nmm": self.kinetic, "V_stored_Nmm": self.stored,
-                                             "D_dissipated_Nmm": self.dissipated, "W_grip_Nmm": self.work})
-
-
-def _sheet_mass(m) -> float:
-    """Σ body masses, t (the sheet: the grip bodies carry only their points' shares)."""
-    return float(np.sum(m.body_mass[1:]))
-
-
-def omega_max(m: mujoco.MjModel, grip_dof: int | None = None) -> float:
-    """Upper bound on the highest angular frequency of a twin, rad/s.
-
-    Largest eigenvalue of M⁻¹K (Lanczos; M MuJoCo's mass matrix at qpos0, K
-    :func:`~panto_mj.twin.spectrum.twin_stiffness`'s joint, tendon and servo
-    stiffness) with the grip dof held and the constraints left out: a
-    constraint restricts the motion to a subspace, so the constrained
-    maximum is no larger.
-    """
-    K = twin_stiffness(m)[0].tocsr()
-    nv = m.nv
-    keep = np.ones(nv, bool)
-    if grip_dof is not None:
-        keep[grip_dof] = False
-    idx = np.flatnonzero(keep)
-
-    def full(x):
-        y = np.zeros(nv)
-        y[idx] = x
-        return y
-
-    if grip_dof is not None:
-        m2 = copy.deepcopy(m)
-        m2.dof_armature[grip_dof] += 1e12 * max(_sheet_mass(m), 1e-30)
-        d = mujoco.MjData(m2)
-        d.qpos[:] = m2.qpos0
-        mujoco.mj_forward(m2, d)
-        mm = m2
-    else:
-        mm = m
-
-    def op(x):
-        y = full(x)
-        f = K @ y
-        out = np.zeros(nv)
-        mujoco.mj_solveM(mm, d, out.reshape(1, -1), f.reshape(1, -1))
-        return out[idx]
-
-    A = spla.LinearOperator((len(idx), len(idx)), matvec=op, dtype=float)
-    lam = spla.eigs(A, k=1, which="LM", tol=1e-4, return_eigenvectors=False, v0=np.ones(len(idx)))
-    return float(np.sqrt(abs(lam[0].real)))
-
-
-def choose_timestep(m: mujoco.MjModel, integrator: str, courant: float = 0.9, grip_dof=None,
-                    accuracy_omega: float | None = None) -> tuple[float, float]:
-    """(h s, ω_max rad/s): the step from the spectrum (module docstring)."""
-    w = omega_max(m, grip_dof)
-    lim = _STABILITY[integrator]
-    h = courant * lim / w if math.isfinite(lim) else 0.1 / w
-    if accuracy_omega is not None:
-        h = min(h, 0.1 / accuracy_omega)
-    return h, w
 
 
 class DynamicTwin:
@@ -285,17 +152,17 @@ class DynamicTwin:
         self.tw = Twin(m, meta, tw.lattice, tw.point_body, tw.point_site, tw.copies, tw.grip_dof, tw.grip_act,
                        tw.elements, tw.connects, tw.path)
         dyn = meta.get("dynamic") or {}
-        self.integrator = o.integrator or dyn.get("integrator") or _NAMES[int(m.opt.integrator)]
-        if self.integrator not in _STABILITY:
-            raise DynTwinError(f"integrator {self.integrator!r} of the file: use one of {', '.join(_STABILITY)}")
-        m.opt.integrator = {v: k for k, v in _NAMES.items()}[self.integrator]
+        self.integrator = o.integrator or dyn.get("integrator") or INTEGRATOR_NAMES[int(m.opt.integrator)]
+        if self.integrator not in STABILITY:
+            raise DynTwinError(f"integrator {self.integrator!r} of the file: use one of {', '.join(STABILITY)}")
+        m.opt.integrator = {v: k for k, v in INTEGRATOR_NAMES.items()}[self.integrator]
         self.alpha = float(o.alpha if o.alpha is not None else (meta.get("damping_params") or {}).get("alpha_per_s", 0.0))
         g = self.g = tw.grip_dof
         self.gq = int(m.jnt_qposadr[m.dof_jntid[g]])
         a = tw.grip_act
         m.actuator_gainprm[a, :] = 0.0           # servo off: the grip is driven by the applied force
         m.actuator_biasprm[a, :] = 0.0
-        self.m_sheet = _sheet_mass(m)
+        self.m_sheet = sheet_mass(m)
         self.A_g = o.grip_mass_ratio * self.m_sheet
         setconst = not math.isclose(float(m.dof_armature[g]), self.A_g, rel_tol=1e-6)
         if setconst:
@@ -331,7 +198,7 @@ class DynamicTwin:
         self.str_v = m.jnt_dofadr[m.eq_obj2id[jeq]]
         self.mid_c = m.eq_data[jeq, 1].copy()
         self.tdamp = m.tendon_damping.copy()
-        self.Jt = _fixed_tendon_jacobian(m) if np.any(self.tdamp) else None
+        self.Jt = fixed_tendon_jacobian(m) if np.any(self.tdamp) else None
         self.jdamp = m.dof_damping.copy()
         self.jdamp[g] = 0.0
 
@@ -374,48 +241,6 @@ class DynamicTwin:
             tv = self.Jt @ v
             p += float(np.sum(self.tdamp * tv * tv))
         return p + 2.0 * self.alpha * T
-
-
-def _fixed_tendon_jacobian(m):
-    """(ntendon, nv) sparse: the length rates of the fixed tendons per qvel (constant coefficients)."""
-    import scipy.sparse as sp
-    rows, cols, vals = [], [], []
-    for t in range(m.ntendon):
-        a, n = m.tendon_adr[t], m.tendon_num[t]
-        for w in range(a, a + n):
-            if m.wrap_type[w] != mujoco.mjtWrap.mjWRAP_JOINT:
-                raise DynTwinError(f"tendon {t} is not a fixed tendon; the twin's tendons are fixed")
-            rows.append(t)
-            cols.append(int(m.jnt_dofadr[m.wrap_objid[w]]))
-            vals.append(float(m.wrap_prm[w]))
-    return sp.csr_matrix((vals, (rows, cols)), shape=(m.ntendon, m.nv))
-
-
-def twin_modes(m: mujoco.MjModel, count: int = 10, grip_dof: int | None = None):
-    """(frequencies Hz, shapes in qvel space) of the twin's ``count`` lowest modes at its reference pose.
-
-    K φ = ω² M φ on the velocities the constraints allow (null space of the connects' and joint
-    equalities' Jacobian, grip held): M MuJoCo's compiled mass matrix (``mj_fullM``), K the joint,
-    tendon stiffness (:func:`~panto_mj.twin.spectrum.twin_stiffness`).  Dense: for models up to a
-    few thousand dofs.
-    """
-    import scipy.linalg as sla
-    d = mujoco.MjData(m)
-    d.qpos[:] = m.qpos0
-    mujoco.mj_forward(m, d)
-    M = np.zeros((m.nv, m.nv))
-    mujoco.mj_fullM(m, d, M)
-    K, _kd, J = twin_stiffness(m)
-    A = J.toarray()
-    if grip_dof is not None:
-        e = np.zeros((1, m.nv))
-        e[0, grip_dof] = 1.0
-        A = np.vstack([A, e])
-    N = sla.null_space(A) if len(A) else np.eye(m.nv)
-    Kr = N.T @ (K @ N)
-    Mr = N.T @ M @ N
-    w, V = sla.eigh(0.5 * (Kr + Kr.T), 0.5 * (Mr + Mr.T), subset_by_index=[0, count - 1])
-    return np.sqrt(np.abs(w)) / (2 * np.pi), (N @ V).T
 
 
 def _initial_velocity_field(tw: Twin, ud0: float):
