@@ -283,6 +283,8 @@ def test_bad_dynamic_input_is_named():
         dynamic_spec(model, SPECIMEN_INERTIA, layout="fiber")
     with pytest.raises(DynTwinError, match="courant"):
         DynTwinOptions(courant=1.5)
+    with pytest.raises(DynTwinError, match="RK4 as Euler"):
+        DynTwinOptions(integrator="rk4")
 
 
 def test_cli_generate_and_simulate_dynamic(tmp_path, capsys):

@@ -8,7 +8,7 @@ from pathlib import Path
 from ._common import UserError, print_table
 from . import _dynamic as shared
 
-INTEGRATORS = ("implicitfast", "euler", "rk4", "implicit", "discrete")
+INTEGRATORS = ("implicitfast", "euler", "implicit")     # those of the dynamic driver (panto_mj.twin.dynamic)
 
 
 # --------------------------------------------------------------------------- generate

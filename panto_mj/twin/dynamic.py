@@ -69,6 +69,15 @@ __all__ = ["DynTwinOptions", "DynTwinStatus", "DynTwinResult", "DynTwinError", "
 _BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)
 
 
+DRIVER_INTEGRATORS = ("implicitfast", "euler", "implicit")
+
+
+def _integrator_message(name):
+    return (f"integrator {name!r}: the dynamic driver needs MuJoCo's split step (mj_step1/mj_step2, to apply "
+            f"α·M·q̇ at the step's configuration), which runs RK4 as Euler, and 'discrete' damps every mode "
+            f"by about ωh/2 per radian; use one of {', '.join(DRIVER_INTEGRATORS)}")
+
+
 class DynTwinError(ValueError):
     """A dynamic twin run cannot start (no mass, bad motion, bad option); the message says what to do."""
 
@@ -80,7 +89,7 @@ class DynTwinOptions:
     Parameters
     ----------
     integrator : str, optional
-        MuJoCo integrator ('implicitfast', 'euler', 'rk4', 'implicit', 'discrete'); default the file's.
+        MuJoCo integrator ('implicitfast', 'euler', 'implicit': semi-implicit Euler); default the file's.
     timestep_s : float, optional
         Largest step, s; default from the spectrum (``courant``·s/ω_max, s the integrator's stability limit).
     courant : float
@@ -112,8 +121,8 @@ class DynTwinOptions:
     alpha: float | None = None
 
     def __post_init__(self):
-        if self.integrator is not None and self.integrator not in STABILITY:
-            raise DynTwinError(f"integrator = {self.integrator!r}: use one of {', '.join(STABILITY)}")
+        if self.integrator is not None and self.integrator not in DRIVER_INTEGRATORS:
+            raise DynTwinError(_integrator_message(self.integrator))
         if self.timestep_s is not None and not (np.isfinite(self.timestep_s) and self.timestep_s > 0):
             raise DynTwinError(f"timestep_s = {self.timestep_s!r}: must be a finite number > 0 (s)")
         if not 0 < self.courant < 1:
@@ -153,8 +162,9 @@ class DynamicTwin:
                        tw.elements, tw.connects, tw.path)
         dyn = meta.get("dynamic") or {}
         self.integrator = o.integrator or dyn.get("integrator") or INTEGRATOR_NAMES[int(m.opt.integrator)]
-        if self.integrator not in STABILITY:
-            raise DynTwinError(f"integrator {self.integrator!r} of the file: use one of {', '.join(STABILITY)}")
+        if self.integrator not in DRIVER_INTEGRATORS:
+            raise DynTwinError(_integrator_message(self.integrator) + " (the file's; override with "
+                               "DynTwinOptions(integrator=...))")
         m.opt.integrator = {v: k for k, v in INTEGRATOR_NAMES.items()}[self.integrator]
         self.alpha = float(o.alpha if o.alpha is not None else (meta.get("damping_params") or {}).get("alpha_per_s", 0.0))
         g = self.g = tw.grip_dof
@@ -288,9 +298,8 @@ def simulate_dynamic(source, motion: Motion, options: DynTwinOptions = DynTwinOp
         sim.pose(lat.X0, _initial_velocity_field(tw, ud0) if ud0 != 0 else None)
     # semi-implicit Euler (euler, implicitfast, implicit) is the leapfrog scheme with velocities at
     # half steps: v_{n+1/2} = v_{n-1/2} + h·a(q_n), q_{n+1} = q_n + h·v_{n+1/2}; the grip's velocity is
-    # set at t_n − h/2 so that its position lands on u(t_{n+1}) to O(h³) (second order); RK4 and
-    # discrete take the velocity at t_n
-    stagger = 0.5 if sim.integrator in ("euler", "implicitfast", "implicit") else 0.0
+    # set at t_n − h/2 so that its position lands on u(t_{n+1}) to O(h³) (second order)
+    stagger = 0.5                # every driver integrator is semi-implicit Euler (leapfrog)
     q0g = float(m.qpos0[gq])
     Mv = np.zeros(m.nv)
     alpha = sim.alpha

@@ -173,7 +173,8 @@ def dynamic_spec(model: Model, inertia: Inertia, damping: Damping = Damping(), *
     timestep_s : float, optional
         Time step written into the file, s (default: from the spectrum, :func:`panto_mj.twin.dynamic.choose_timestep`).
     integrator : {'implicitfast', 'euler', 'rk4', 'implicit', 'discrete'}
-        MuJoCo integrator written into the file.
+        MuJoCo integrator written into the file (the dynamic driver runs 'implicitfast', 'euler'
+        and 'implicit').
 
     Raises
     ------
