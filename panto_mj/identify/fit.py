@@ -142,7 +142,9 @@ class FitResult:
             "numerical_warnings": self.numerical_warnings,
             "not_identified": sorted(self.identifiability),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
-            "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
+            "note": ("dynamic model: mass (specimen.mass) and damping alpha, beta, integrated along u(t)"
+                     if getattr(self.spec, "dynamics", None) is not None else
+                     "elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
             "iterations": self.log,
             "per_recording": [
@@ -242,7 +244,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     if not chans:
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
-    fwds = [forward(r, sp) for r, sp in zip(recs, specs)]
+    fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     use_sens = all(getattr(f, "analytic_jacobian", False) for f in fwds)
     counter = {"solves": 0, "sensitivities": 0}
     stages = {}
@@ -309,7 +311,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     def jac_sens(x, base):
         """∂r/∂x from the forward sensitivities: dr/dθ (per channel, /σ) times dθ/dx (θ for log-parameters)."""
         th = th_of(x)
-        sens = [f.jacobian(th, names, b) for f, b in zip(fwds, base)]
+        sens = [_jacobian_of(f, th, names, b) for f, b in zip(fwds, base)]
         counter["sensitivities"] += len(fwds)
         dth_dx = np.array([th[p.name] if p.log else 1.0 for p in free])
         J = np.concatenate([_sens_values(c, sens[c.rec]) / sig[id(c)] for c in chans]) * dth_dx
@@ -427,6 +429,68 @@ def _single_precision(J, r, chans, n_recs, free, th, estimated):
     return out
 
 
+def _jacobian_of(fwd, theta, names, base):
+    """``fwd.jacobian`` for the names its spec has; zero columns for the others (e.g. alpha, beta of a
+    joint fit for a quasi-static recording, whose prediction does not depend on them)."""
+    known = {p.name for p in fwd.spec.params}
+    own = [nm for nm in names if nm in known]
+    if len(own) == len(names):
+        return fwd.jacobian(theta, names, base)
+    sub = fwd.jacobian({k: v for k, v in theta.items() if k in known}, own, base)
+    R = np.zeros(sub.R.shape[:-1] + (len(names),))
+    xy = np.zeros(sub.xy.shape[:-1] + (len(names),))
+    for j, nm in enumerate(own):
+        R[..., names.index(nm)] = sub.R[..., j]
+        xy[..., names.index(nm)] = sub.xy[..., j]
+    return type(sub)(list(names), R, xy, None)
+
+
+def _forward_for(forward, rec, spec):
+    """The forward model of one recording.
+
+    For a spec with mass (a dynamic recording) a quasi-static reference forward model (``Forward`` or a
+    subclass that keeps its ``predict``, e.g. discovery's coarse-grid one) is replaced by the dynamic reference one; another forward
+    model must say it predicts dynamics (class attribute ``dynamic = True``), else it is refused.
+    """
+    if getattr(spec, "dynamics", None) is None or getattr(forward, "dynamic", False):
+        return forward(rec, spec)
+    if isinstance(forward, type) and issubclass(forward, Forward) and forward.predict is Forward.predict:
+        from .dynamic_forward import DynamicForward
+        return DynamicForward(rec, spec)
+    raise InputError(f"{getattr(rec, 'path', None) or 'a recording'} is dynamic (specimen.mass) but the forward "
+                     f"model {getattr(forward, '__name__', forward)!r} predicts quasi-static tests; use the "
+                     "reference model (panto-mj fit --model reference)")
+
+
+def _dynamic_specs(recs, spec):
+    """Specs for recordings some of which have ``specimen.mass``: each its own, the dynamic ones with mass.
+
+    The template (whose free parameters the fit varies) carries dynamics, so ``alpha`` and ``beta`` are
+    fitted; a quasi-static recording's spec has none (its prediction does not depend on them).
+    """
+    from ..model.dynamic import Dynamics
+    first = next(r for r in recs if getattr(r, "mass", None) is not None)
+    tmpl = spec or ModelSpec(first.lattice, test=first.test)
+    if tmpl.dynamics is None:
+        tmpl = dataclasses.replace(tmpl, dynamics=Dynamics(first.mass))
+    ell = {round(r.lattice.link_length_mm, 9) for r in recs}
+    if len(ell) > 1:
+        raise InputError(f"recordings with link lengths {sorted(ell)} mm: a and b are per link (Eq. 16), so one "
+                         f"a, b, s fits only specimens of one pitch, fiber angle and number of links per segment")
+    specs = []
+    for r in recs:
+        umax = float(np.max(np.abs(r.u_mm)))
+        if not umax > 0:
+            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: u_mm never leaves 0; nothing to fit")
+        dyn = Dynamics(r.mass) if getattr(r, "mass", None) is not None else None
+        if dyn is not None and r.t_s is None:
+            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: specimen.mass without t_s; a dynamic "
+                             "recording needs the time of every sample (s)")
+        specs.append(ModelSpec(r.lattice, u_max=umax, effects=list(tmpl.effects), bending=tmpl.bending,
+                               fixed=dict(tmpl.fixed), test=r.test, dynamics=dyn))
+    return tmpl, specs
+
+
 def recording_specs(recs, spec: ModelSpec | None = None):
     """(template spec, one ModelSpec per recording) for a fit of one material.
 
@@ -435,6 +499,8 @@ def recording_specs(recs, spec: ModelSpec | None = None):
     get their own lattice, test and u_max, sharing the template's effects,
     bending law and fixed values: one set of parameters for the material.
     """
+    if any(getattr(r, "mass", None) is not None for r in recs):
+        return _dynamic_specs(recs, spec)
     lat = recs[0].lattice
     same = all(r.lattice.spec() == lat.spec() and r.test == recs[0].test for r in recs)
     if same:
