@@ -26,6 +26,11 @@ def add_arguments(p):
     p.add_argument("--out", required=True, help="fit.json to write")
     p.add_argument("--plot", help="PNG of data against fit, with residuals, per channel")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--no-intervals", dest="intervals", action="store_false",
+                   help="skip the profile-likelihood intervals (only the linearised standard errors)")
+    p.add_argument("--profiles", metavar="DIR", help="plot each parameter's profile likelihood into DIR")
+    from ._executor import add_executor_args
+    add_executor_args(p, "worker processes for the profiles (default: one per profile side, up to the CPUs)")
 
 
 def run(args) -> int:
@@ -37,19 +42,35 @@ def run(args) -> int:
         kw["forward"] = MujocoForward
     progress = None if args.quiet else (lambda t: print("  " + t, file=sys.stderr, flush=True))
     res = fit(recs, None, channels=channels, young_MPa=args.young, progress=progress, **kw)
+    prof = None
+    if args.intervals or args.profiles:
+        from ..identify.profile import attach_intervals, profile_intervals
+        from ._executor import executor_from_args
+        ex = executor_from_args(args) if (args.jobs or args.scheduler) else None
+        prof = profile_intervals(recs, res, forward=kw.get("forward", _reference()), executor=ex)
+        attach_intervals(res, prof)
     out = res.to_json()
+    if prof is not None:
+        out["profile"] = prof.to_json()
     out["recordings"] = [str(r.path) for r in recs]
     out["model"] = args.model
     dump_json(out, args.out)
     flags = res.identifiability
-    rows = [(k, res.params[k], res.stderr[k], res.units[k], "NOT IDENTIFIED" if k in flags else "ok")
-            for k in res.names]
     print(f"fit of {len(recs)} recording(s), {res.status.value}: {res.n_solves} forward solves, "
           f"{res.seconds:.1f} s")
-    print_table(["param", "value", "std. error", "unit", "identified"], rows,
-                ["{}", "{:.5g}", "{:.2g}", "{}", "{}"])
+    if prof is None:
+        rows = [(k, res.params[k], res.stderr[k], res.units[k], "NOT IDENTIFIED" if k in flags else "ok")
+                for k in res.names]
+        print_table(["param", "value", "std. error", "unit", "identified"], rows,
+                    ["{}", "{:.5g}", "{:.2g}", "{}", "{}"])
+    else:
+        _interval_table(res, prof, flags)
     for k, f in flags.items():
-        print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); would be identified by {f['would_identify']}")
+        print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); {f['would_identify']}")
+    if args.profiles:
+        from ..viz.profile_plot import write_profiles
+        for w in write_profiles(prof, args.profiles):
+            print(f"wrote {w}")
     print("residual RMS: " + ", ".join(f"{k} {v:.4g}" for k, v in res.rms.items())
           + (f"; chi2/dof {res.chi2_dof:.3f}" if res.chi2_dof is not None else "; sigma estimated from the fit"))
     if res.numerical_warnings:
@@ -67,6 +88,44 @@ def run(args) -> int:
     if res.status.value != "converged":
         raise UserError(f"the fit did not converge: {res.message}")
     return 0
+
+
+def _reference():
+    from ..identify.forward import Forward
+    return Forward
+
+
+def _fmt_interval(lo, hi):
+    a = "-∞" if lo is None else f"{lo:.4g}"
+    b = "∞" if hi is None else f"{hi:.4g}"
+    return f"[{a}, {b}]"
+
+
+def _interval_table(res, prof, flags):
+    """Value (or the profile's bound when not identified), linearised SE, 68 % and 95 % profile intervals."""
+    rows = []
+    for k in res.names:
+        p = prof.profiles[k]
+        value = f"{res.params[k]:.5g}" if p.identified else p.text("95")
+        rows.append((k, value, f"{res.stderr[k]:.2g}", _fmt_interval(*p.interval["68"]),
+                     _fmt_interval(*p.interval["95"]), res.units[k],
+                     "ok" if p.identified and k not in flags else "NOT IDENTIFIED"))
+    print_table(["param", "value", "lin. SE", "68 % profile", "95 % profile", "unit", "identified"], rows)
+    stat = ("Δχ² ≤ χ²₁ quantile (σ known)" if prof.statistic == "chi2" else
+            f"scaled profile Δχ²/(χ²_min/(n−p)) ≤ F(1, n−p) quantile (σ estimated, n = {prof.n})")
+    print(f"profile intervals: {stat}; thresholds " +
+          ", ".join(f"{lv} % {t:.3f}" for lv, t in prof.thresholds.items()) + f"; {prof.seconds:.1f} s on "
+          f"{prof.executor}; an open side (±∞) means the profile stays below the threshold up to the "
+          f"parameter's bound")
+    for k, p in prof.profiles.items():
+        if not p.identified:
+            lo, hi = p.flat_region("68")
+            print(f"{k}: {p.text('95')} (95 %); not a point estimate: any value in the flat region "
+                  f"{_fmt_interval(lo, hi)} {p.unit} fits within Δ ≤ {prof.thresholds['68']:.2f}, so the fitted "
+                  f"{res.params[k]:.4g} is only where the optimiser stopped")
+    if prof.lower_minimum is not None:
+        print(f"note: a profile found χ² = {prof.lower_minimum:.6g} below the fit's {res.chi2:.6g}; the intervals "
+              f"are measured from that lower minimum")
 
 
 def _report_joint(res, recs):

@@ -41,6 +41,7 @@ from ..errors import InputError, NumericalWarnings
 from ..model.estimates import eq16
 from .forward import Forward, ForwardError
 from .identifiability import identifiability_flags
+from .advice import advise
 from ..solve.sensitivity import SensitivityError
 from ..model.params import ModelSpec
 
@@ -114,6 +115,8 @@ class FitResult:
     jacobian: np.ndarray = field(default=None, repr=False)   # whitened ∂r/∂x at the solution (x: log-params)
     identifiability: dict = field(default_factory=dict)       # flagged parameters (identifiability.py)
     numerical_warnings: dict = field(default_factory=dict)    # floating-point warnings counted, by kind
+    channel_sigma: list = field(default_factory=list, repr=False)  # σ used per entry of ``channels`` (N or mm)
+    intervals: dict = field(default_factory=dict)             # profile-likelihood intervals (identify.profile)
 
     def per_recording(self) -> list:
         """Per recording: test label, residual RMS per channel (N, mm) and number of samples used."""
@@ -128,6 +131,18 @@ class FitResult:
             out.append(row)
         return out
 
+    def information_json(self) -> dict | None:
+        """Fisher information JᵀJ of the free parameters in the fit's coordinates (log θ where the
+        ParamSpec says log), divided by χ²/dof when a σ was estimated (what the covariance inverts)."""
+        if self.jacobian is None:
+            return None
+        info = self.jacobian.T @ self.jacobian
+        if self.sigma_estimated:
+            info = info / (self.chi2 / self.dof)
+        free = {p.name: p for p in self.spec.free_params}
+        return {"names": list(self.names), "log": [bool(free[n].log) for n in self.names],
+                "matrix": info.tolist()}
+
     def to_json(self) -> dict:
         return {
             "format": "panto-fit/1",
@@ -141,6 +156,8 @@ class FitResult:
             "identifiability": self.identifiability,
             "numerical_warnings": self.numerical_warnings,
             "not_identified": sorted(self.identifiability),
+            **({"intervals": self.intervals} if self.intervals else {}),
+            "information": self.information_json(),
             "stages": self.stages, "effects": [e.name for e in self.spec.effects],
             "note": ("elastic model: path-independent, loading/unloading/holds are predicted alike"
                      if not self.spec.stateful else "history/rate-dependent model solved along u(t)"),
@@ -384,6 +401,8 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
             allr = np.concatenate(res_c)
             rms[name] = float(np.sqrt(np.mean(allr * allr)))
     flags = identifiability_flags(free, x, lo, hi, th, stderr, [q.name for q in free], corr)
+    flags = advise(flags, recs, chans, free, J, th, [sig[id(c)] for c in chans],
+                   chi2 / dof if estimated else 1.0)
     sigma_used = {}
     for c in chans:
         sigma_used.setdefault(c.name, sig[id(c)])
@@ -394,7 +413,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
         n_solves=counter["solves"], seconds=time.perf_counter() - t0, status=status, message=message,
         stages=stages, log=log, predictions=preds, channels=chans, spec=spec, residuals=r,
         n_sensitivities=counter["sensitivities"], specs=specs, single=single, jacobian=J,
-        identifiability=flags)
+        identifiability=flags, channel_sigma=[sig[id(c)] for c in chans])
 
 
 def _single_precision(J, r, chans, n_recs, free, th, estimated):
