@@ -66,7 +66,7 @@ def run(args) -> int:
     else:
         _interval_table(res, prof, flags)
     for k, f in flags.items():
-        print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); {f['would_identify']}")
+        print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); {f.get('advice') or 'would be identified by ' + f['would_identify']}")
     if args.profiles:
         from ..viz.profile_plot import write_profiles
         for w in write_profiles(prof, args.profiles):
