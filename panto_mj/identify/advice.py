@@ -169,9 +169,14 @@ def sigma_shrink(J, pos_rows, i, rel, target=TARGET_REL_SE, corr_limit=CORR_LIMI
 
     if ok(1.0):
         return 1.0
-    if not ok(MAX_SHRINK):
+    # not monotone in f: precise positions alone fix only the ratios a : b : s (a common scale of the
+    # stiffnesses leaves every equilibrium unchanged), so a very large f brings the correlations back to 1.
+    # Scan log-spaced factors for the first that works, then bisect below it.
+    grid = np.exp(np.linspace(0.0, np.log(MAX_SHRINK), 81))
+    good = next((j for j, f in enumerate(grid) if ok(f)), None)
+    if good is None:
         return None
-    lo, hi = 0.0, np.log(MAX_SHRINK)
+    lo, hi = np.log(grid[good - 1]), np.log(grid[good])
     for _ in range(40):
         mid = 0.5 * (lo + hi)
         lo, hi = (lo, mid) if ok(np.exp(mid)) else (mid, hi)
@@ -207,7 +212,7 @@ def advise(flags: dict, recs, chans, free, J, theta: dict, channel_sigma, estima
             s0 = float(np.mean(pos_sig)) if pos_sig else float("nan")
             if shrink is None:
                 text += (f". The positions it has cannot do it at any precision (σ shrunk up to "
-                         f"{MAX_SHRINK:g}×): this test does not separate {k} from the others")
+                         f"{MAX_SHRINK:g}×): in this test they do not separate {k} from the others")
                 fl["sigma_shrink"] = None
             elif shrink > 1.0:
                 text += (f". With the positions this recording has, their σ would have to shrink "
