@@ -50,3 +50,5 @@ def test_paper_main_job(tmp_path, capsys):
                                [0.173482, 0.695993, 1.10862], rtol=5e-6)
     for name in ("curve_best_fit.csv", "curve_eq16_Y1700.csv", "best_fit.png"):
         assert (out / name).stat().st_size > 0
+    for k, iv in summary["fit"]["intervals"].items():           # profile intervals around the estimate
+        assert iv["95"][0] < summary["fit"]["params"][k] < iv["95"][1]

@@ -147,3 +147,18 @@ def test_fit_command_writes_intervals_and_profile_plots(small, tmp_path, capsys)
     for k in "abs":
         assert (tmp_path / "prof" / f"profile_{k}.png").stat().st_size > 10_000
     assert j["information"]["names"] == ["a", "b", "s"] and len(j["information"]["matrix"]) == 3
+
+
+def test_an_effect_parameter_gets_its_profile_interval_for_the_diagnosis_report():
+    """A grip spring in the truth, fitted with the effect: the diagnosis helper profiles k_grip only, and the
+    95 % interval holds the truth; the report entry carries it."""
+    from panto_mj.discover.diagnose import _effect_intervals
+    from panto_mj.model.effects import GripCompliance
+    spec = ModelSpec(paper_specimen(), effects=[GripCompliance()])
+    truth = {**TRUTH, "k_grip": 2.0}
+    rec = synthetic_recording(spec, truth, np.linspace(0, 12, 25), seed=8)
+    res = fit([rec], ModelSpec(paper_specimen(), effects=[GripCompliance()]), start=truth)
+    iv = _effect_intervals([rec], res, 1)
+    assert set(iv) == {"k_grip"}
+    lo, hi = iv["k_grip"]["95"]
+    assert lo < truth["k_grip"] < hi and lo < iv["k_grip"]["68"][0] < res.params["k_grip"]

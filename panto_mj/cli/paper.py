@@ -69,18 +69,22 @@ def stage_fit(out: Path, ctx: dict) -> list[str]:
     from ..io.recording import read_recording
     rec = read_recording(data_dir() / "paper_like")
     res = fit([rec])
+    from ..identify.profile import attach_intervals, profile_intervals
+    prof = profile_intervals([rec], res)
+    attach_intervals(res, prof)
     dump = res.to_json()
+    dump["profile"] = prof.to_json()
     dump["recording"] = str(rec.path)
     (out / "fit.json").write_text(json.dumps(dump, indent=2) + "\n")
     png = save(fit_figure(res, [rec], title="paper-like recording"), out / "fit.png")
     truth = {"a": BEST_FIT.a, "b": BEST_FIT.b, "s": BEST_FIT.s}
     print(f"identification on {rec.path.name} (force + pivot positions, σ 0.002 N / 0.05 mm): "
           f"{res.n_solves} forward solves, {res.seconds:.1f} s, χ²/dof {res.chi2_dof:.3f}")
-    print_table(["param", "true", "estimate", "std. error", "error/σ", "unit"],
+    print_table(["param", "true", "estimate", "std. error", "error/σ", "95 % profile interval", "unit"],
                 [(k, truth[k], res.params[k], res.stderr[k], (res.params[k] - truth[k]) / res.stderr[k],
-                  res.units[k]) for k in ("a", "b", "s")],
-                ["{}", "{:.4g}", "{:.4g}", "{:.2g}", "{:+.1f}", "{}"])
-    ctx["summary"]["fit"] = {"params": res.params, "stderr": res.stderr, "truth": truth,
+                  prof.profiles[k].text("95"), res.units[k]) for k in ("a", "b", "s")],
+                ["{}", "{:.4g}", "{:.4g}", "{:.2g}", "{:+.1f}", "{}", "{}"])
+    ctx["summary"]["fit"] = {"params": res.params, "stderr": res.stderr, "intervals": res.intervals, "truth": truth,
                              "chi2_dof": res.chi2_dof, "seconds": res.seconds}
     return [str(out / "fit.json"), str(png)]
 

@@ -205,7 +205,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
         report["located_after"] = {"nodes": after["nodes"], "phases": after["phases"],
                                    "u_ranges_mm": after["u_ranges_mm"], "fits_to_noise": after["fits_to_noise"],
                                    "channels": after["channels"]}
-        ents = [effect_entry(s, improved, lat) for s in sel["steps"]]
+        ents = [effect_entry(s, improved, lat, _effect_intervals(recs, improved, jobs)) for s in sel["steps"]]
         report["effects"] = sorted(ents, key=lambda e: e["delta_bic"])
         report["effect"] = report["effects"][0]
         report["alternatives"] = alternatives(sel, recs)
@@ -218,6 +218,22 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     report["numerical_warnings"] = _warnings([base, improved] + [c.get("res") for c in screen + pool])
     report["seconds"] = round(time.perf_counter() - t0, 2)
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
+
+
+def _effect_intervals(recs, res, jobs) -> dict:
+    """Profile-likelihood intervals of the improved fit's effect parameters (not a, b, s), or {} if none."""
+    from ..identify.profile import profile_intervals
+    names = [n for n in res.names if n not in ("a", "b", "s")]
+    if not names:
+        return {}
+    if not hasattr(res, "_effect_intervals"):
+        try:
+            ex = jobs if not isinstance(jobs, int) else None
+            res._effect_intervals = profile_intervals(recs, res, forward=CoarseForward, names=names, executor=ex,
+                                                      jobs=jobs if isinstance(jobs, int) else None).intervals()
+        except (*SOLVE_ERRORS, ValueError, np.linalg.LinAlgError):   # a forward model the profile cannot rebuild
+            res._effect_intervals = {}
+    return res._effect_intervals
 
 
 def _warnings(fits) -> dict:

@@ -86,8 +86,9 @@ def fit_block(res, effects=()):
     return out
 
 
-def effect_entry(step, final, lattice):
-    """One selected effect in the report (parameters from the final joint fit)."""
+def effect_entry(step, final, lattice, intervals=None):
+    """One selected effect in the report (parameters from the final joint fit; ``intervals``: the final
+    fit's profile-likelihood intervals, :func:`panto_mj.identify.profile_intervals`, when computed)."""
     from ..model.effects.compose import compose
     e = step["effect"]
     comp = next(c for c in compose(final.spec.effects) if getattr(c, "inner", c).label() == e.label()) \
@@ -98,6 +99,7 @@ def effect_entry(step, final, lattice):
             "parameters": {p.name: final.params[q] for p, q in zip(e.params, pn)},
             "stderr": {p.name: final.stderr.get(q) for p, q in zip(e.params, pn)},
             "units": {p.name: p.unit for p in e.params},
+            **({"intervals": {p.name: intervals.get(q) for p, q in zip(e.params, pn)}} if intervals else {}),
             "where": e.where(lattice), "delta_bic": ev["D"], "delta_bic_per_channel": ev["per_channel"],
             "chi2_dof_before": chi2_dof_per_channel(step["before"]),
             "chi2_dof_after": chi2_dof_per_channel(step["after"]),

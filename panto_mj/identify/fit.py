@@ -132,16 +132,9 @@ class FitResult:
         return out
 
     def information_json(self) -> dict | None:
-        """Fisher information JᵀJ of the free parameters in the fit's coordinates (log θ where the
-        ParamSpec says log), divided by χ²/dof when a σ was estimated (what the covariance inverts)."""
-        if self.jacobian is None:
-            return None
-        info = self.jacobian.T @ self.jacobian
-        if self.sigma_estimated:
-            info = info / (self.chi2 / self.dof)
-        free = {p.name: p for p in self.spec.free_params}
-        return {"names": list(self.names), "log": [bool(free[n].log) for n in self.names],
-                "matrix": info.tolist()}
+        """Fisher information of the free parameters (:func:`panto_mj.identify.information.information_of`)."""
+        from .information import information_of
+        return information_of(self)
 
     def to_json(self) -> dict:
         return {
@@ -401,8 +394,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
             allr = np.concatenate(res_c)
             rms[name] = float(np.sqrt(np.mean(allr * allr)))
     flags = identifiability_flags(free, x, lo, hi, th, stderr, [q.name for q in free], corr)
-    flags = advise(flags, recs, chans, free, J, th, [sig[id(c)] for c in chans],
-                   chi2 / dof if estimated else 1.0)
+    flags = advise(flags, recs, chans, free, J, th, [sig[id(c)] for c in chans], chi2 / dof if estimated else 1.0)
     sigma_used = {}
     for c in chans:
         sigma_used.setdefault(c.name, sig[id(c)])
