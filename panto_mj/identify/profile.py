@@ -42,6 +42,7 @@ from .forward import Forward
 __all__ = ["Profile", "ProfileResult", "profile_intervals", "thresholds", "LEVELS", "attach_intervals"]
 
 LEVELS = (("68", 0.6826894921370859), ("95", 0.95))
+REFINE_TOL = 0.01        # relative change of the slope of √Δ below which a crossing is not refined
 MAX_STEPS = 40            # profile points per side at most (steps grow where the profile is flat)
 
 
@@ -307,12 +308,23 @@ def _side(task):
                 h = min(2.0 * h, span / 4)                 # flat: stride towards the bound
             elif inc > 1.5:
                 h = max(0.5 * h, 1e-4 * span)
-        # refine each threshold crossing once: one minimisation at the √Δ-interpolated point
+        # refine each threshold crossing once (one minimisation at the √Δ-interpolated point) unless √Δ is
+        # straight there: its slope over the bracket equals the slope over the segment before (or, on the
+        # first segment, the linearised 1/SE) within REFINE_TOL — then the interpolation is already exact
+        # to that order (a quadratic profile has √Δ exactly linear)
         for lv in ("68", "95"):
             thr = task["thresholds"][lv]
             seq = [(x_hat[i], 0.0, x_hat)] + pts
-            for (xa, da, za), (xb, db, zb) in zip(seq, seq[1:]):
+            for g, ((xa, da, za), (xb, db, zb)) in enumerate(zip(seq, seq[1:])):
                 if da <= thr < db:
+                    sl = (np.sqrt(db) - np.sqrt(max(da, 0.0))) / abs(xb - xa)
+                    if g == 0:
+                        ref = 1.0 / task["se_x"]          # the linearised √Δ = |x − x̂| / SE_x (both statistics)
+                    else:
+                        xp, dp, _ = seq[g - 1]
+                        ref = (np.sqrt(max(da, 0.0)) - np.sqrt(max(dp, 0.0))) / max(abs(xa - xp), 1e-300)
+                    if ref > 0 and abs(sl / ref - 1.0) < REFINE_TOL:
+                        break
                     ra, rb = np.sqrt(max(da, 0.0)), np.sqrt(db)
                     xc = xa + (np.sqrt(thr) - ra) / (rb - ra) * (xb - xa)
                     x0 = za + (zb - za) * (xc - xa) / (xb - xa)
