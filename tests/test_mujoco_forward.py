@@ -89,6 +89,7 @@ def test_fit_with_the_mujoco_forward_recovers_the_truth_and_matches_the_referenc
 def test_cli_fit_with_mujoco_model(small, tmp_path):
     write_recording(small, tmp_path / "rec")
     out = tmp_path / "fit.json"
-    assert main(["fit", str(tmp_path / "rec.csv"), "--model", "mujoco", "--out", str(out), "--quiet"]) == 0
+    assert main(["fit", str(tmp_path / "rec.csv"), "--model", "mujoco", "--out", str(out), "--quiet",
+                 "--no-intervals"]) == 0   # profiles with the twin: tests/test_profile.py (slow)
     res = json.loads(out.read_text())
     assert res["model"] == "mujoco"

@@ -147,6 +147,7 @@ def test_fit_command_writes_intervals_and_profile_plots(small, tmp_path, capsys)
     for k in "abs":
         assert (tmp_path / "prof" / f"profile_{k}.png").stat().st_size > 10_000
     assert j["information"]["names"] == ["a", "b", "s"] and len(j["information"]["matrix"]) == 3
+    assert j["reported"] == {k: j["params"][k] for k in "abs"}          # every interval closes: estimates
 
 
 def test_an_effect_parameter_gets_its_profile_interval_for_the_diagnosis_report():
@@ -162,3 +163,23 @@ def test_an_effect_parameter_gets_its_profile_interval_for_the_diagnosis_report(
     assert set(iv) == {"k_grip"}
     lo, hi = iv["k_grip"]["95"]
     assert lo < truth["k_grip"] < hi and lo < iv["k_grip"]["68"][0] < res.params["k_grip"]
+
+
+@pytest.mark.slow
+def test_joint_fit_of_two_tests_is_profiled_across_both_recordings():
+    """Bias extension and shear of the specimen, force only, fitted together: each parameter's profile runs over
+    both recordings; near-quadratic there, so the 68 % interval is close to ±1 linearised SE and the truth lies
+    in the 95 % one."""
+    from panto_mj.model.loading import LoadCase
+    u = np.linspace(0, 12, 21)
+    recs = [synthetic_recording(ModelSpec(paper_specimen(), test=t), TRUTH, u, nodes="none", sigma_R=0.001,
+                                seed=40 + i) for i, t in enumerate((LoadCase(), LoadCase("shear")))]
+    res = fit(recs)
+    prof = profile_intervals(recs, res, jobs=2)
+    for k, v in TRUTH.items():
+        p = prof.profiles[k]
+        lo, hi = p.interval["95"]
+        assert lo < v < hi, (k, lo, v, hi)
+        l68, h68 = np.log(p.interval["68"])
+        se = res.stderr[k] / res.params[k]
+        assert 0.7 < (h68 - l68) / (2 * se) < 1.3, (k, (h68 - l68) / (2 * se))

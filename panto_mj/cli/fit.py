@@ -52,6 +52,10 @@ def run(args) -> int:
     out = res.to_json()
     if prof is not None:
         out["profile"] = prof.to_json()
+        # what to quote: the estimate where the 95 % profile interval closes, else its bound and flat region
+        out["reported"] = {k: (res.params[k] if p.identified else
+                               {"bound_95": p.text("95"), "flat_region_68": p.flat_region("68"),
+                                "why": p.summary()["why"]}) for k, p in prof.profiles.items()}
     out["recordings"] = [str(r.path) for r in recs]
     out["model"] = args.model
     dump_json(out, args.out)
@@ -123,6 +127,8 @@ def _interval_table(res, prof, flags):
             print(f"{k}: {p.text('95')} (95 %); not a point estimate: any value in the flat region "
                   f"{_fmt_interval(lo, hi)} {p.unit} fits within Δ ≤ {prof.thresholds['68']:.2f}, so the fitted "
                   f"{res.params[k]:.4g} is only where the optimiser stopped")
+        if p.note():
+            print(f"{k}: {p.note()}")
     if prof.lower_minimum is not None:
         print(f"note: a profile found χ² = {prof.lower_minimum:.6g} below the fit's {res.chi2:.6g}; the intervals "
               f"are measured from that lower minimum")

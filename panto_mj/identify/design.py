@@ -59,7 +59,8 @@ class Candidate:
 
     ``specimen``: the recording format's specimen dict; ``test``: a LoadCase; ``u_max_mm``: largest
     |travel| (mm; compression travels to −u_max); ``positions``: pivots tracked at ``sigma_xy`` (mm);
-    ``sigma_R``: force σ (N); ``du_mm``: travel between samples (mm); ``cycle``: load then unload to 0.
+    ``sigma_R``: force σ (N); ``du_mm``: travel between samples (mm), the samples 1 s apart (rate
+    effects see du_mm mm/s); ``cycle``: load then unload to 0.
     """
 
     specimen: tuple

@@ -42,6 +42,7 @@ from .forward import Forward
 __all__ = ["Profile", "ProfileResult", "profile_intervals", "thresholds", "LEVELS", "attach_intervals"]
 
 LEVELS = (("68", 0.6826894921370859), ("95", 0.95))
+H0_SE = 2.05             # first step, in linearised SE: just past the 95 % crossing of a quadratic profile
 REFINE_TOL = 0.01        # relative change of the slope of √Δ below which a crossing is not refined
 MAX_STEPS = 40            # profile points per side at most (steps grow where the profile is flat)
 
@@ -101,6 +102,12 @@ class Profile:
         return (f"{self.name} not bounded by the data within its range "
                 f"[{self.bounds[0]:g}, {self.bounds[1]:g}] {self.unit}")
 
+    def note(self) -> str:
+        """'' or why a side is open for another reason than reaching the bound (a forward solve failed)."""
+        bad = [f"{side} side: {st}" for side, st in self.side_status.items() if st.startswith("failed")]
+        return ("profile stopped before the bound (" + "; ".join(bad) + "): that side is unknown, not open") \
+            if bad else ""
+
     def summary(self) -> dict:
         """What to report for this parameter: the estimate only when the 95 % interval closes.
 
@@ -112,6 +119,8 @@ class Profile:
         out = {"identified": self.identified, "text": self.text("95"), "text_68": self.text("68"),
                "estimate": self.estimate if self.identified else None,
                "flat_region": self.flat_region("68"), "side_status": dict(self.side_status)}
+        if self.note():
+            out["note"] = self.note()
         if not self.identified:
             out["why"] = ("the 95 % profile interval is open: the data bound " + self.name +
                           " only on one side (or not at all), so the fitted value is where the optimiser "
@@ -272,7 +281,7 @@ def _side(task):
         lo, hi = pb.lo[i], pb.hi[i]
         end = hi if side > 0 else lo
         span = hi - lo
-        h = float(np.clip(0.8 * task["se_x"], 1e-4 * span, span / 8))
+        h = float(np.clip(H0_SE * task["se_x"], 1e-4 * span, span / 8))
         slope = np.array(task["slope"], float)            # dx_others/dx_i of the linearised profile
         pts, status, n_min = [], "open", 0
         x_prev, warm, xi = x_hat.copy(), task.get("warm"), x_hat[i]
