@@ -63,6 +63,8 @@ def test_grip_compliance_is_found_and_refitted_to_noise():
     assert r["effect"] == e                                  # the alias of panto-diagnosis/1 readers
     k, se = r["effect"]["parameters"]["k_grip"], r["effect"]["stderr"]["k_grip"]
     assert abs(k - 1.0) < 3 * se + 0.02
+    lo, hi = e["intervals"]["k_grip"]["95"]                  # its profile-likelihood interval (issue 23)
+    assert lo < k < hi and lo < 1.0 + 0.02 and hi > 1.0 - 0.02
     assert r["base_fit"]["chi2_dof"] > 1.5 and r["candidates"][0]["name"] == "grip_compliance"
 
 

@@ -182,6 +182,7 @@ class _Problem:
         self.hi = np.array([p.to_x(p.upper) for p in self.free])
         self.n = sum(len(c.data) for c in self.chans)
         self.n_solves = 0
+        self.ftol = 1e-9        # relative decrease of ½χ² at which a minimisation stops (set from χ²_min)
 
     def theta(self, x):
         return {p.name: p.from_x(v) for p, v in zip(self.free, x)}
@@ -262,7 +263,7 @@ class _Problem:
             return self.jac(full(z), preds_at(z), others)
 
         sol = least_squares(fun, x[others], jac=jac, bounds=(self.lo[others], self.hi[others]), method="trf",
-                            ftol=1e-9, xtol=1e-9, gtol=1e-12, max_nfev=40)
+                            ftol=self.ftol, xtol=1e-7, gtol=1e-12, max_nfev=40)
         preds = preds_at(sol.x)
         r = self.resid(preds)
         return float(r @ r), full(sol.x), preds
@@ -275,6 +276,8 @@ def _side(task):
     t0 = time.perf_counter()
     with NumericalWarnings() as nw:
         pb = _Problem(task["recs"], task["specs"], task["forward"], task["use"], task["sigmas"])
+        # stop when ½χ² falls by less than ~2e-4 in absolute terms: far below the thresholds (1 and 3.84)
+        pb.ftol = float(np.clip(2e-4 / max(task["chi2_min"], 1e-12), 1e-12, 1e-6))
         i, side = task["i"], task["side"]
         x_hat, chi2_min, scale = np.array(task["x"], float), task["chi2_min"], task["scale"]
         t95 = task["thresholds"]["95"]
