@@ -143,7 +143,7 @@ def test_fit_command_writes_intervals_and_profile_plots(small, tmp_path, capsys)
         lo, hi = iv["95"]
         assert lo < iv["68"][0] < j["params"][k] < iv["68"][1] < hi
     text = capsys.readouterr().out
-    assert "95 % profile" in text and "lin. SE" in text
+    assert "95 % profile" in text and "lin. SE" in text and "std. error" in text
     for k in "abs":
         assert (tmp_path / "prof" / f"profile_{k}.png").stat().st_size > 10_000
     assert j["information"]["names"] == ["a", "b", "s"] and len(j["information"]["matrix"]) == 3

@@ -62,13 +62,15 @@ def run(args) -> int:
     flags = res.identifiability
     print(f"fit of {len(recs)} recording(s), {res.status.value}: {res.n_solves} forward solves, "
           f"{res.seconds:.1f} s")
-    if prof is None:
-        rows = [(k, res.params[k], res.stderr[k], res.units[k], "NOT IDENTIFIED" if k in flags else "ok")
-                for k in res.names]
-        print_table(["param", "value", "std. error", "unit", "identified"], rows,
-                    ["{}", "{:.5g}", "{:.2g}", "{}", "{}"])
-    else:
-        _interval_table(res, prof, flags)
+    # the table of the fit; a parameter whose 95 % profile interval is open shows that bound, not a number
+    shown = {k: (f"{res.params[k]:.5g}" if prof is None or prof.profiles[k].identified
+                 else prof.profiles[k].text("95")) for k in res.names}
+    ok = {k: k not in flags and (prof is None or prof.profiles[k].identified) for k in res.names}
+    rows = [(k, shown[k], res.stderr[k], res.units[k], "ok" if ok[k] else "NOT IDENTIFIED") for k in res.names]
+    print_table(["param", "value", "std. error", "unit", "identified"], rows,
+                ["{}", "{}", "{:.2g}", "{}", "{}"])
+    if prof is not None:
+        _interval_table(res, prof)
     for k, f in flags.items():
         print(f"{k}: {f['verdict']} ({'; '.join(f['reasons'])}); {f.get('advice') or 'would be identified by ' + f['would_identify']}")
     if args.profiles:
@@ -105,16 +107,12 @@ def _fmt_interval(lo, hi):
     return f"[{a}, {b}]"
 
 
-def _interval_table(res, prof, flags):
-    """Value (or the profile's bound when not identified), linearised SE, 68 % and 95 % profile intervals."""
-    rows = []
-    for k in res.names:
-        p = prof.profiles[k]
-        value = f"{res.params[k]:.5g}" if p.identified else p.text("95")
-        rows.append((k, value, f"{res.stderr[k]:.2g}", _fmt_interval(*p.interval["68"]),
-                     _fmt_interval(*p.interval["95"]), res.units[k],
-                     "ok" if p.identified and k not in flags else "NOT IDENTIFIED"))
-    print_table(["param", "value", "lin. SE", "68 % profile", "95 % profile", "unit", "identified"], rows)
+def _interval_table(res, prof):
+    """Linearised SE beside the 68 % and 95 % profile-likelihood intervals."""
+    rows = [(k, f"{res.stderr[k]:.2g}", _fmt_interval(*prof.profiles[k].interval["68"]),
+             _fmt_interval(*prof.profiles[k].interval["95"]), res.units[k]) for k in res.names]
+    print("profile-likelihood intervals:")
+    print_table(["param", "lin. SE", "68 % profile", "95 % profile", "unit"], rows)
     stat = ("Δχ² ≤ χ²₁ quantile (σ known)" if prof.statistic == "chi2" else
             f"scaled profile Δχ²/(χ²_min/(n−p)) ≤ F(1, n−p) quantile (σ estimated, n = {prof.n})")
     print(f"profile intervals: {stat}; thresholds " +
