@@ -64,8 +64,8 @@ def main():
             row = {"kind": kind, "seed": seed}
             for k, v in TRUTH.items():
                 p = prof.profiles[k]
-                row[k] = {"68": _inside(p.interval["68"], v), "95": _inside(p.interval["95"], v),
-                          "text": p.text(), "lin95": abs(res.params[k] - v) <= 1.96 * res.stderr[k]}
+                row[k] = {"68": bool(_inside(p.interval["68"], v)), "95": bool(_inside(p.interval["95"], v)),
+                          "text": p.text(), "lin95": bool(abs(res.params[k] - v) <= 1.96 * res.stderr[k])}
             rows.append(row)
             print(json.dumps(row), flush=True)
     for kind in kinds:
