@@ -29,7 +29,6 @@ through :mod:`panto_mj.model.effects` and the same fitting code.
 """
 from __future__ import annotations
 
-import dataclasses
 import enum
 import time
 from dataclasses import dataclass, field
@@ -42,6 +41,7 @@ from ..model.estimates import eq16
 from .forward import Forward, ForwardError
 from .identifiability import identifiability_flags
 from .advice import advise
+from .specs import recording_specs
 from ..solve.sensitivity import SensitivityError
 from ..model.params import ModelSpec
 
@@ -471,73 +471,6 @@ def _forward_for(forward, rec, spec):
     raise InputError(f"{getattr(rec, 'path', None) or 'a recording'} is dynamic (specimen.mass) but the forward "
                      f"model {getattr(forward, '__name__', forward)!r} predicts quasi-static tests; use the "
                      "reference model (panto-mj fit --model reference)")
-
-
-def _dynamic_specs(recs, spec):
-    """Specs for recordings some of which have ``specimen.mass``: each its own, the dynamic ones with mass.
-
-    The template (whose free parameters the fit varies) carries dynamics, so ``alpha`` and ``beta`` are
-    fitted; a quasi-static recording's spec has none (its prediction does not depend on them).
-    """
-    from ..model.dynamic import Dynamics
-    first = next(r for r in recs if getattr(r, "mass", None) is not None)
-    tmpl = spec or ModelSpec(first.lattice, test=first.test)
-    if tmpl.dynamics is None:
-        tmpl = dataclasses.replace(tmpl, dynamics=Dynamics(first.mass))
-    ell = {round(r.lattice.link_length_mm, 9) for r in recs}
-    if len(ell) > 1:
-        raise InputError(f"recordings with link lengths {sorted(ell)} mm: a and b are per link (Eq. 16), so one "
-                         f"a, b, s fits only specimens of one pitch, fiber angle and number of links per segment")
-    specs = []
-    for r in recs:
-        umax = float(np.max(np.abs(r.u_mm)))
-        if not umax > 0:
-            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: u_mm never leaves 0; nothing to fit")
-        dyn = Dynamics(r.mass) if getattr(r, "mass", None) is not None else None
-        if dyn is not None and r.t_s is None:
-            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: specimen.mass without t_s; a dynamic "
-                             "recording needs the time of every sample (s)")
-        specs.append(ModelSpec(r.lattice, u_max=umax, effects=list(tmpl.effects), bending=tmpl.bending,
-                               fixed=dict(tmpl.fixed), test=r.test, dynamics=dyn))
-    return tmpl, specs
-
-
-def recording_specs(recs, spec: ModelSpec | None = None):
-    """(template spec, one ModelSpec per recording) for a fit of one material.
-
-    Recordings of one specimen and one test share one spec, its u_max the
-    largest |u| (as before).  Recordings of different tests or specimens each
-    get their own lattice, test and u_max, sharing the template's effects,
-    bending law and fixed values: one set of parameters for the material.
-    """
-    if any(getattr(r, "mass", None) is not None for r in recs):
-        return _dynamic_specs(recs, spec)
-    lat = recs[0].lattice
-    same = all(r.lattice.spec() == lat.spec() and r.test == recs[0].test for r in recs)
-    if same:
-        umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
-        spec = spec or ModelSpec(lat, u_max=umax, test=recs[0].test)
-        if spec.test != recs[0].test:          # a template spec (e.g. diagnosis): the recordings' test
-            spec = dataclasses.replace(spec, test=recs[0].test)
-        if spec.lattice.spec() != lat.spec():
-            raise InputError(f"recordings of specimen {lat.spec()}; the model is {spec.lattice.spec()}")
-        if spec.u_max != umax:
-            spec.u_max = umax
-        return spec, [spec] * len(recs)
-    tmpl = spec or ModelSpec(lat)
-    ell = {round(r.lattice.link_length_mm, 9) for r in recs}
-    if len(ell) > 1:
-        raise InputError(f"recordings with link lengths {sorted(ell)} mm: a and b are per link (Eq. 16: "
-                         f"a ∝ 1/ℓ, b ∝ 1/ℓ), so one a, b, s fits only specimens of one pitch, fiber angle "
-                         f"and number of links per segment")
-    specs = []
-    for r in recs:
-        umax = float(np.max(np.abs(r.u_mm)))
-        if not umax > 0:
-            raise InputError(f"{getattr(r, 'path', None) or 'a recording'}: u_mm never leaves 0; nothing to fit")
-        specs.append(ModelSpec(r.lattice, u_max=umax, effects=list(tmpl.effects), bending=tmpl.bending,
-                               fixed=dict(tmpl.fixed), test=r.test))
-    return tmpl, specs
 
 
 def _default(p):
