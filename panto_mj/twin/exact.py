@@ -69,7 +69,13 @@ class Exact:
         self.lever = lever and len(self.C) > 0
         if self.lever:
             self.JzT = self._hinge_rows(m, self.b2).T.tocsr()   # (nv, n_connects): z-rotation rows of body 2
+            Jc = self.JzT.tocoo()
+            self._lev = (Jc.row.astype(np.intp), Jc.col.astype(np.intp), Jc.data.copy())   # (dof, connect, axis z)
+        # the connects' constraint rows are the first 3n rows, in order, whenever every equality of the model
+        # is one of them and all are active (d.ne == 3n): checked once here instead of on every step
+        self.all_eq = bool(len(self.C) and m.neq == len(self.C) and np.array_equal(self.C, np.arange(m.neq)))
         self.f = None                                       # last connect forces (n, 3), N
+        self.refresh()
 
     # ------------------------------------------------------------------ setup
     def _cosine_elements(self, tw) -> bool:
@@ -99,6 +105,8 @@ class Exact:
                     j = m.wrap_objid[w]
                     rows.append(r), cq.append(m.jnt_qposadr[j]), cv.append(m.jnt_dofadr[j])
                     val.append(m.wrap_prm[w])
+            self._wraps = (np.asarray(rows, np.intp), np.asarray(cq, np.intp), np.asarray(cv, np.intp),
+                           np.asarray(val, float))                              # (tendon, qpos, dof, coef)
             self.Tq = sp.csr_matrix((val, (rows, cq)), shape=(len(self.tid), m.nq))
             self.Tv = sp.csr_matrix((val, (rows, cv)), shape=(len(self.tid), m.nv)).T.tocsr()
         return bool(len(self.jid) or len(self.tid))
@@ -119,7 +127,47 @@ class Exact:
                 dof = int(m.dof_parentid[dof])
         return sp.csr_matrix((vals, (rows, cols)), shape=(len(bodies), m.nv))
 
+    def refresh(self) -> None:
+        """Re-read the spring coefficients of the cosine elements from the model (after its stiffnesses were
+        edited: :meth:`panto_mj.twin.quasistatic.Simulator.set_tau` calls it).
+
+        :meth:`cosine_force` runs on every MuJoCo step, so it works on a flat list of the Taylor-law
+        elements' coordinate entries (a joint one entry of weight 1, a fixed tendon one per joint it
+        couples) gathered here: x = Σ w·qpos − x₀ per element, force −Σ w·r on the dofs, two
+        ``bincount`` calls instead of a sparse product per kind."""
+        m = self.m
+        self._cos = None
+        if not self.cosine:
+            return
+        el, q, v, w, k, x0 = [], [], [], [], [], []
+        ne = 0
+        if len(self.jid):
+            k1, k2, k3 = m.jnt_stiffness[self.jid], m.jnt_stiffnesspoly[self.jid, 0], m.jnt_stiffnesspoly[self.jid, 1]
+            t = np.flatnonzero(self._taylor(k1, k2, k3) & (k1 != 0))
+            el.append(np.arange(len(t))), q.append(self.jq[t]), v.append(self.jv[t]), w.append(np.ones(len(t)))
+            k.append(np.stack([k1[t], k2[t], k3[t]])), x0.append(m.qpos_spring[self.jq[t]])
+            ne = len(t)
+        if len(self.tid):
+            k1, k2, k3 = (m.tendon_stiffness[self.tid], m.tendon_stiffnesspoly[self.tid, 0],
+                          m.tendon_stiffnesspoly[self.tid, 1])
+            t = self._taylor(k1, k2, k3) & (k1 != 0)
+            rows, cq, cv, val = self._wraps
+            keep = t[rows]
+            new_id = np.cumsum(t) - 1 + ne
+            el.append(new_id[rows[keep]]), q.append(cq[keep]), v.append(cv[keep]), w.append(val[keep])
+            tt = np.flatnonzero(t)
+            k.append(np.stack([k1[tt], k2[tt], k3[tt]])), x0.append(m.tendon_lengthspring[self.tid[tt], 0])
+            ne += len(tt)
+        if ne:
+            cat = np.concatenate
+            self._cos = (ne, cat(el).astype(np.intp), cat(q).astype(np.intp), cat(v).astype(np.intp),
+                         cat(w).astype(float), np.concatenate(k, axis=1), cat(x0).astype(float))
+
     # ------------------------------------------------------------------ forces
+    @staticmethod
+    def _taylor(k1, k2, k3):
+        return (k2 == 0) & (np.abs(k3 + k1 / 6.0) <= 1e-9 * np.abs(k1))
+
     @staticmethod
     def _remainder(x, k1, k2, k3):
         """k₁·sin x − (k₁x + k₂x² + k₃x³) where the polynomial is the Taylor one of the cosine law, else 0."""
@@ -127,25 +175,16 @@ class Exact:
         return np.where(taylor, k1 * np.sin(x) - x * (k1 + x * (k2 + x * k3)), 0.0)
 
     def cosine_force(self, qpos) -> np.ndarray:
-        """(nv,) generalized force turning the Taylor springs into the cosine law at ``qpos``, N or N·mm."""
-        m = self.m
-        out = np.zeros(m.nv)
-        if not self.cosine:
-            return out
-        if len(self.jid):
-            x = qpos[self.jq] - m.qpos_spring[self.jq]
-            r = self._remainder(x, m.jnt_stiffness[self.jid], m.jnt_stiffnesspoly[self.jid, 0],
-                                m.jnt_stiffnesspoly[self.jid, 1])
-            if self.jv_unique:
-                out[self.jv] -= r
-            else:
-                np.add.at(out, self.jv, -r)
-        if len(self.tid):
-            x = self.Tq @ qpos - m.tendon_lengthspring[self.tid, 0]
-            r = self._remainder(x, m.tendon_stiffness[self.tid], m.tendon_stiffnesspoly[self.tid, 0],
-                                m.tendon_stiffnesspoly[self.tid, 1])
-            out -= self.Tv @ r
-        return out
+        """(nv,) generalized force turning the Taylor springs into the cosine law at ``qpos``, N or N·mm
+        (with the coefficients read by :meth:`refresh`)."""
+        nv = self.m.nv
+        c = self._cos
+        if c is None:
+            return np.zeros(nv)
+        ne, el, q, v, w, (k1, k2, k3), x0 = c
+        x = np.bincount(el, weights=w * qpos[q], minlength=ne) - x0
+        r = k1 * np.sin(x) - x * (k1 + x * (k2 + x * k3))
+        return -np.bincount(v, weights=w * r[el], minlength=nv)
 
     def cosine_energy(self, qpos) -> dict:
         """Energy the cosine law adds to the Taylor polynomials per channel, N·mm:
@@ -175,7 +214,7 @@ class Exact:
         if not self.lever:
             return
         n = 3 * len(self.C)
-        if d.nefc >= n and self._in_order(d, n):
+        if (self.all_eq and d.ne == n) or (d.nefc >= n and self._in_order(d, n)):
             self.f = d.efc_force[:n].reshape(-1, 3).copy()      # the usual layout: connect rows first, in order
             return
         rows = np.flatnonzero(d.efc_type[:d.nefc] == _EQ)
@@ -201,11 +240,12 @@ class Exact:
         dx, dy = c * sh[:, 0] - s * sh[:, 1], s * sh[:, 0] + c * sh[:, 1]
         tz = dx * self.f[:, 1] - dy * self.f[:, 0]
         # MuJoCo applies −Jp2(x + d)ᵀf = −Jp2(x)ᵀf − Jrᵀ(d × f) on body 2: add back Jrᵀ(d × f)
-        return self.JzT @ tz
+        dof, con, val = self._lev
+        return np.bincount(dof, weights=val * tz[con], minlength=m.nv)
 
     def apply(self, d) -> None:
         """Set ``d.qfrc_applied`` to the corrections at the current state (before a step)."""
-        q = self.cosine_force(d.qpos) if self.cosine else np.zeros(self.m.nv)
+        q = self.cosine_force(d.qpos)
         if self.lever and self.f is not None:
             q += self.lever_force(d)
         d.qfrc_applied[:] = q

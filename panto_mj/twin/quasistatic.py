@@ -155,6 +155,7 @@ class Simulator:
         self.u_max = float(o.u_max_mm if o.u_max_mm is not None else tw.meta["u_max_mm"])
         self.kp = float(m.actuator_gainprm[tw.grip_act, 0])
         C = self.C = np.asarray(tw.connects, int)
+        self._all_eq = bool(len(C) and m.neq == len(C) and np.array_equal(C, np.arange(m.neq)))
         self.b1, self.b2 = m.eq_obj1id[C], m.eq_obj2id[C]
         self.a0 = m.eq_data[C, 3:6].copy()
         # residual scale: hinge rows / length of the link they turn
@@ -195,8 +196,9 @@ class Simulator:
         n = 3 * len(self.C)
         if not n:
             return
-        if d.nefc >= n and np.all(d.efc_type[:n] == _EQ):
-            ids = d.efc_id[:n:3]
+        fast = self._all_eq and d.ne == n      # every equality is a connect, all active: rows 0..n-1 in order
+        if fast or (d.nefc >= n and np.all(d.efc_type[:n] == _EQ)):
+            ids = self.C if fast else d.efc_id[:n:3]
             # measured: under the discrete integrator a connect settles with
             # efc_pos = −(1 + timeconst/h)²·efc_R·efc_force
             c = (1.0 + m.eq_solref[self.C[0], 0] / m.opt.timestep) ** 2
@@ -238,7 +240,9 @@ class Simulator:
         """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
         apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
         self.tau = float(tau_s)
-        self._pairs = []              # the adaptive driver's secant pairs belong to the old dynamics
+        self._pairs = None            # the adaptive driver's secant pairs belong to the old dynamics
+        if getattr(self, "exact", None) is not None:
+            self.exact.refresh()      # the stiffnesses may have been edited (rupture, identification)
         if setconst:
             # mj_setConst runs kinematics at qpos0 in the data it is given: use a scratch one
             if getattr(self, "_scratch", None) is None:
@@ -340,9 +344,13 @@ class Simulator:
         if m.nq != m.nv:
             depth = 0                     # quaternions: no linear state space to mix in
         z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
-        pairs = list(getattr(self, "_pairs", [])) if o.anderson_warm else []   # (Δf, Δg) secant pairs
+        saved = getattr(self, "_pairs", None)                                  # (Δf, Δg) secant pairs
+        pairs = None
+        if z is not None and depth:
+            warm = o.anderson_warm and saved is not None and (saved.n, saved.depth) == (len(z), depth)
+            pairs = saved.copy() if warm else _Secants(depth, len(z))
         last = None                                                            # (f, g) of the last iterate
-        carried, res_prev = len(pairs), np.inf
+        carried, res_prev = (len(pairs) if pairs is not None else 0), np.inf
         best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
         tau0, restarts, mixed, since = self.tau, 0, 0, 0
         res_first = None
@@ -362,11 +370,11 @@ class Simulator:
             if finite and res <= tol and grip_ok and n >= o.min_steps:
                 if o.anchor_correction:
                     self._correct_anchors()
-                if z is not None and depth:
+                if pairs is not None:
                     g = self._pack(d.qpos, m.eq_data[self.C, 3:6], R_new)
                     if last is not None:
-                        pairs.append((g - z - last[0], g - last[1]))
-                    self._pairs = pairs[-depth:]     # the secant pairs carry over to the next point
+                        pairs.append(g - z - last[0], g - last[1])
+                    self._pairs = pairs              # the secant pairs carry over to the next point
                 self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), R_new, d.time)
                 d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
                 if len(self.C):
@@ -376,8 +384,8 @@ class Simulator:
                 return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
             if carried and finite and res > res_prev:
                 # the pairs of the point before mislead here: drop those still in the window
-                keep = max(0, len(pairs) - carried)
-                pairs, carried = (pairs[-keep:] if keep else []), 0
+                pairs.keep_newest(max(0, len(pairs) - carried))
+                carried = 0
             res_prev = res
             if finite and res < mark / 2:
                 mark, n_best_improved = res, n
@@ -403,7 +411,9 @@ class Simulator:
                     self._restore_best(best_z, pre)
                     return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
                                       restarts, mixed)
-                pairs, last, carried = [], None, 0
+                if pairs is not None:
+                    pairs.clear()
+                last, carried = None, 0
                 n_best_improved, mark = n, min(mark, best)
                 if best_z is not None:
                     z = best_z.copy()
@@ -415,17 +425,13 @@ class Simulator:
                 continue
             g = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R)
             f = g - z
-            if last is not None:
-                pairs.append((f - last[0], g - last[1]))
-                if len(pairs) > depth:
-                    carried = max(0, carried - (len(pairs) - depth))
-                    del pairs[:-depth]
+            if last is not None and pairs is not None:
+                if len(pairs) == depth:
+                    carried = max(0, carried - 1)     # the oldest pair leaves the window
+                pairs.append(f - last[0], g - last[1])
             last = (f, g)
-            if depth and pairs:
-                dF = np.array([p[0] for p in pairs])
-                dG = np.array([p[1] for p in pairs]).T
-                gamma = _least_squares(dF, f)
-                z = g - dG @ gamma
+            if pairs is not None and len(pairs):
+                z = g - pairs.mix(f)
                 mixed += 1
             else:
                 z = g
@@ -737,13 +743,77 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
 
 
 def _least_squares(dF, f):
-    """γ minimising |f − dFᵀγ| (dF: k × N, k ≤ ~16 ≪ N) by the k × k normal equations, truncated where
-    the Gram matrix is singular to 1e-14 of its largest eigenvalue (singular values below 1e-7 of the
-    largest dropped); ~5× cheaper than an SVD of the N × k matrix on 20×3."""
-    G = dF @ dF.T
+    """γ minimising |f − dFᵀγ| (dF: k × N, k ≤ ~24 ≪ N) by the k × k normal equations (see :func:`_gram_solve`)."""
+    return _gram_solve(dF @ dF.T, dF @ f)
+
+
+def _gram_solve(G, b):
+    """γ solving the normal equations G·γ = b of the Anderson least squares (G: k × k Gram matrix).
+
+    Cholesky of the Jacobi-scaled G (LAPACK potrf/potrs: ~10× cheaper than an eigen-solve at k = 24,
+    which was most of the Python time of a step on 6×1) when its pivots — the squared sine of the angle
+    between each secant and the span of the ones before — are all above 1e-10; otherwise (nearly
+    dependent secants) the truncated eigen-solve: eigenvalues below 1e-14 of the largest dropped
+    (singular values below 1e-7 of the largest)."""
+    from scipy.linalg.lapack import dpotrf, dpotrs
+    dg = np.sqrt(np.diag(G))
+    if np.all(dg > 0):
+        c, info = dpotrf(G / np.outer(dg, dg), lower=1, clean=0)
+        if info == 0 and np.min(np.diag(c)) ** 2 >= 1e-10:
+            y, info = dpotrs(c, b / dg, lower=1)
+            if info == 0:
+                return y / dg
     w, V = np.linalg.eigh(G)
     keep = w > 1e-14 * max(w[-1], 1e-300)
-    return V[:, keep] @ ((V[:, keep].T @ (dF @ f)) / w[keep])
+    return V[:, keep] @ ((V[:, keep].T @ b) / w[keep])
+
+
+class _Secants:
+    """The Anderson mixing's secant pairs (Δf, Δg), at most ``depth``, in preallocated rows with their Gram
+    matrix ΔFΔFᵀ kept up to date: one k·N product per new pair instead of rebuilding ΔF, ΔG and the
+    Gram matrix (k²·N) on every step."""
+
+    def __init__(self, depth, n):
+        self.depth, self.n = int(depth), int(n)
+        self.DF = np.zeros((self.depth, self.n))
+        self.DG = np.zeros((self.depth, self.n))
+        self.G = np.zeros((self.depth, self.depth))
+        self.order = []                # slots in use, oldest first
+
+    def __len__(self):
+        return len(self.order)
+
+    def copy(self):
+        c = _Secants.__new__(_Secants)
+        c.depth, c.n, c.order = self.depth, self.n, list(self.order)
+        c.DF, c.DG, c.G = self.DF.copy(), self.DG.copy(), self.G.copy()
+        return c
+
+    def append(self, df, dg):
+        """Add a pair; the oldest leaves when ``depth`` are held."""
+        if len(self.order) >= self.depth:
+            slot = self.order.pop(0)
+        else:
+            used = set(self.order)
+            slot = next(i for i in range(self.depth) if i not in used)
+        self.DF[slot], self.DG[slot] = df, dg
+        row = self.DF @ df
+        self.G[slot, :] = row
+        self.G[:, slot] = row
+        self.order.append(slot)
+
+    def keep_newest(self, k):
+        self.order = self.order[len(self.order) - k:] if k > 0 else []
+
+    def clear(self):
+        self.order = []
+
+    def mix(self, f):
+        """ΔGᵀγ with γ minimising |f − ΔFᵀγ|: the mixed state is g − ΔGᵀγ."""
+        idx = self.order
+        gamma = np.zeros(self.depth)
+        gamma[idx] = _gram_solve(self.G[np.ix_(idx, idx)], (self.DF @ f)[idx])
+        return gamma @ self.DG
 
 
 @dataclasses.dataclass
