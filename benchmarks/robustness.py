@@ -79,7 +79,7 @@ def case(test: str, angle: float, nx: int):
     raise ValueError(f"unknown test {test!r}: use one of {', '.join(TESTS)}")
 
 
-def run_cell(test, angle, lat_name, points):
+def run_cell(test, angle, lat_name, points, **sim_options):
     nx, ny = (int(v) for v in lat_name.split("x"))
     lc, umax = case(test, angle, nx)
     lat = Lattice(nx, ny, 13.0, 4, fiber_angle_deg=float(angle))
@@ -92,7 +92,7 @@ def run_cell(test, angle, lat_name, points):
     xml = to_xml(model_to_spec(model))
     t0, c0 = time.perf_counter(), time.process_time()
     tw = read_twin(xml)
-    opts = SimOptions(points=points) if lams is None else SimOptions(lams=lams)
+    opts = SimOptions(points=points, **sim_options) if lams is None else SimOptions(lams=lams, **sim_options)
     sim = simulate(tw, opts)
     t_mj, c_mj = time.perf_counter() - t0, time.process_time() - c0
     ok = np.array([p.settled for p in sim.log] + [False] * (len(sim.R) - len(sim.log)))
@@ -160,6 +160,8 @@ def main():
     ap.add_argument("--angles", default=",".join(str(a) for a in ANGLES))
     ap.add_argument("--tests", default=",".join(TESTS))
     ap.add_argument("--points", type=int, default=20)
+    ap.add_argument("--geometric-armature", action="store_true",
+                    help="SimOptions(geometric_armature=True) (off by default)")
     ap.add_argument("--json", default=None, help="write the rows here")
     ap.add_argument("--markdown", default=None, help="write the table and summary here (Markdown)")
     args = ap.parse_args()
@@ -167,7 +169,8 @@ def main():
     for lat_name in args.lattices.split(","):
         for angle in (float(a) if "." in a else int(a) for a in args.angles.split(",")):
             for test in args.tests.split(","):
-                r = run_cell(test, angle, lat_name, args.points)
+                r = run_cell(test, angle, lat_name, args.points,
+                             **({"geometric_armature": True} if args.geometric_armature else {}))
                 rows.append(r)
                 print(f"{test:12s} {angle:>4}° {lat_name:5s} {'ok' if r['settled'] else 'NOT SETTLED'} "
                       f"steps {r['steps_median']:g}/{r['steps_max']} R {r['R_err']:.1e} X {r['X_err']:.1e} "

@@ -120,6 +120,64 @@ def test_the_cosine_correction_gives_the_gradient_of_the_cosine_energy():
     assert np.max(np.abs(f_mj[dofs] + g)) > 1e3 * np.max(np.abs(f[dofs] + g))
 
 
+def test_the_cosine_correction_follows_stiffness_edits():
+    """Exact caches its coefficients; after the stiffnesses are edited and set_tau is called (as rupture and
+    identification do) the correction scales with them, and an element set to zero gets none."""
+    import mujoco
+    from panto_mj.twin.quasistatic import Simulator
+    sim = Simulator(model_to_spec(build_model(Lattice(6, 1, 13.0, 4), BEST)))
+    ex, m = sim.exact, sim.m
+    rng = np.random.default_rng(5)
+    q = m.qpos0 + rng.uniform(-0.5, 0.5, m.nq) * (m.jnt_type[m.dof_jntid] == mujoco.mjtJoint.mjJNT_HINGE)
+    f1 = ex.cosine_force(q)
+    m.jnt_stiffness[ex.jid] *= 2.0
+    m.jnt_stiffnesspoly[ex.jid] *= 2.0
+    m.tendon_stiffness[ex.tid] *= 2.0
+    m.tendon_stiffnesspoly[ex.tid] *= 2.0
+    np.testing.assert_array_equal(ex.cosine_force(q), f1)          # cached until refreshed
+    sim.set_tau(sim.tau, setconst=False)
+    np.testing.assert_allclose(ex.cosine_force(q), 2.0 * f1, rtol=1e-12, atol=1e-15)
+    owns = ex._remainder(q[ex.jq] - m.qpos_spring[ex.jq], m.jnt_stiffness[ex.jid], *m.jnt_stiffnesspoly[ex.jid, :2].T)
+    i = int(np.argmax(np.abs(owns)))                                # the joint turned furthest
+    j, dof, own = ex.jid[i], ex.jv[i], owns[i]
+    m.jnt_stiffness[j] = 0.0
+    m.jnt_stiffnesspoly[j] = 0.0
+    sim.set_tau(sim.tau, setconst=False)
+    expected = 2.0 * f1
+    expected[dof] += own                                            # its own remainder gone, tendons' kept
+    assert abs(own) > 1e-6
+    np.testing.assert_allclose(ex.cosine_force(q), expected, rtol=1e-12, atol=1e-12)
+
+
+def test_the_anderson_normal_equations_match_least_squares():
+    """_gram_solve (Cholesky of the scaled Gram matrix, eigen-solve fallback) against numpy's SVD least
+    squares: the same γ on independent secants, the same (minimal) residual on dependent ones."""
+    from panto_mj.twin.quasistatic import _least_squares
+    rng = np.random.default_rng(11)
+    dF = rng.normal(size=(24, 300)) * np.logspace(0, -4, 24)[:, None]
+    f = rng.normal(size=300)
+    ref = np.linalg.lstsq(dF.T, f, rcond=None)[0]
+    np.testing.assert_allclose(_least_squares(dF, f), ref, rtol=1e-8, atol=1e-10 * np.max(np.abs(ref)))
+    dF[5] = dF[3] + 1e-13 * dF[7]                                   # nearly dependent: the fallback
+    best = np.linalg.norm(f - dF.T @ np.linalg.lstsq(dF.T, f, rcond=None)[0])
+    assert np.linalg.norm(f - dF.T @ _least_squares(dF, f)) <= best * (1 + 1e-8)
+
+
+def test_the_geometric_armature_cuts_steps_and_keeps_the_equilibrium():
+    """α = 30° bias extension on the specimen: with the geometric armature (SimOptions.geometric_armature)
+    fewer MuJoCo steps (127 without, 98 with, measured), the same equilibria (both within 1e-4 of the
+    reference, within 2e-6 of max R of each other)."""
+    model = build_model(Lattice(6, 1, 13.0, 4, fiber_angle_deg=30.0), BEST, u_max=12.0)
+    ref = solve_path(model, 20, "newton")
+    xml = to_xml(model_to_spec(model))
+    off, on = (simulate(read_twin(xml), SimOptions(points=20, geometric_armature=g)) for g in (False, True))
+    assert on.ok and off.ok
+    for sim in (on, off):
+        assert max(_errors(ref, sim, 12.0)) <= 1e-4
+    assert np.max(np.abs(on.R - off.R)) <= 2e-6 * np.max(np.abs(ref.R))
+    assert on.steps < 0.9 * off.steps
+
+
 def test_a_genuine_instability_is_reported_with_the_points_before_it_kept():
     """Compression of the 60° specimen past u ≈ −5.5 mm, where the lowest eigenvalue of the tangent turns
     negative: the mixing would converge on the saddle; the twin stops there, says so and what would help,

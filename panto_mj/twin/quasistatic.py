@@ -239,6 +239,7 @@ class Simulator:
     def set_tau(self, tau_s: float, setconst: bool = True):
         """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
         apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
+        self._armature = self.m.dof_armature.copy()   # without the geometric armature (see _geometric_armature)
         self.tau = float(tau_s)
         self._pairs = None            # the adaptive driver's secant pairs belong to the old dynamics
         if getattr(self, "exact", None) is not None:
@@ -341,6 +342,10 @@ class Simulator:
         self.consistent = False
         if R_guess is not None and np.isfinite(R_guess):
             self.R = float(R_guess)
+        if getattr(self, "_geo_set", False):
+            m.dof_armature[:] = self._armature
+            self._geo_set = False
+        self._geo_set = bool(o.geometric_armature and getattr(self, "_last_relax", 0) > 3 and self._geometric_armature())
         if m.nq != m.nv:
             depth = 0                     # quaternions: no linear state space to mix in
         z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
@@ -381,6 +386,7 @@ class Simulator:
                     m.eq_data[self.C, 3:6] = pre[2]
                 self.R = R_new
                 self.consistent = True
+                self._last_relax = n
                 return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
             if carried and finite and res > res_prev:
                 # the pairs of the point before mislead here: drop those still in the window
@@ -409,6 +415,7 @@ class Simulator:
                 elif at_max and (stalled and since >= 2 or not finite) or restarts > o.max_restarts:
                     outcome = "unstable" if not finite else "stalled"
                     self._restore_best(best_z, pre)
+                    self._last_relax = n
                     return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
                                       restarts, mixed)
                 if pairs is not None:
@@ -436,7 +443,51 @@ class Simulator:
             else:
                 z = g
         self._restore_best(best_z, None)
+        self._last_relax = cap
         return Relaxation("max_steps", cap, best, res_first, tau0, self.tau, restarts, mixed)
+
+    def _geometric_armature(self):
+        """Armature h²·T·ℓ on the hinge of every link in tension T (N; ℓ its length, mm) at the current state,
+        on top of the dynamics' own (``SimOptions.geometric_armature``).
+
+        A MuJoCo step from rest solves with the metric M + hD + h²K, K the joint and tendon stiffness:
+        the geometric stiffness of a tensed link turning about its hinge, T·ℓ (N·mm/rad), is missing, the
+        reason plain steps overshoot and creep on tension-dominated sheets (and the mixing needs many
+        secants).  Its diagonal added as armature brings the step closer to a Newton step; inertia only,
+        so the equilibrium is unchanged, and the connects' regulariser (``mj_setConst``) is left as it
+        is (the anchor correction reads the actual one).  Applied before a point that follows one of
+        more than 3 steps (a changed metric makes the carried secant pairs slightly stale: easy cells,
+        2–3 steps a point, are left as they were), and removed at the start of the next.  Measured on
+        the robustness matrix (steps of the whole run): 20×3 bias extension at α = 30° 194 → 164,
+        6×1 127 → 98, 6×1 bias at 45° 113 → 95; a point load along a 30° fiber 140 → 139 (6×1), 238 →
+        224 (20×3).  Off by default: the settled states differ within the tolerance, but the connects'
+        physical gaps settle less far (specimen, 5 points: up to 1.9e-6 mm against 7.7e-7 mm without)
+        and switching the metric back for the last steps of a point costs more steps than it saves."""
+        m, d = self.m, self.d
+        geo = getattr(self, "_geo_links", None)
+        if geo is None:
+            hinge, slide = [], []
+            for l in range(len(self.tw.lattice.links)):
+                g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"link{l}")
+                if g < 0:
+                    continue
+                B = int(m.geom_bodyid[g])
+                js = range(m.body_jntadr[B], m.body_jntadr[B] + m.body_jntnum[B])
+                h = [j for j in js if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE]
+                sl = [j for j in js if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_SLIDE]
+                if len(h) == 1 and len(sl) == 1:
+                    hinge.append(m.jnt_dofadr[h[0]]), slide.append(sl[0])
+            sl = np.array(slide, int)
+            geo = self._geo_links = (np.array(hinge, int), sl, m.jnt_qposadr[sl])
+        hinge, slide, sq = geo
+        if not len(hinge):
+            return False
+        ext = d.qpos[sq] - m.qpos_spring[sq]
+        T = np.maximum(m.jnt_stiffness[slide] * ext, 0.0)       # link tension, N (axial spring, seed paper Eq. 2)
+        arm = self._armature.copy()
+        np.add.at(arm, hinge, m.opt.timestep ** 2 * T * (self.tw.lattice.link_length_mm + ext))
+        m.dof_armature[:] = arm
+        return True
 
     def _restore_best(self, best_z, pre):
         """Leave the twin in the best state seen (measured by :meth:`measure` afterwards)."""
@@ -810,9 +861,12 @@ class _Secants:
 
     def mix(self, f):
         """ΔGᵀγ with γ minimising |f − ΔFᵀγ|: the mixed state is g − ΔGᵀγ."""
-        idx = self.order
+        b = self.DF @ f
+        if len(self.order) == self.depth:      # all slots in use: γ does not depend on their order
+            return _gram_solve(self.G, b) @ self.DG
+        idx = np.array(self.order)
         gamma = np.zeros(self.depth)
-        gamma[idx] = _gram_solve(self.G[np.ix_(idx, idx)], (self.DF @ f)[idx])
+        gamma[idx] = _gram_solve(self.G[idx][:, idx], b[idx])
         return gamma @ self.DG
 
 

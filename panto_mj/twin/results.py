@@ -123,6 +123,14 @@ class SimOptions:
         as its x⁴ Taylor polynomial, and the moment of the connect force on
         the anchor the anchor correction moved.  Then the settled state is an
         equilibrium of the paper's model (default True).
+    geometric_armature : bool
+        Adaptive driver: before a point that follows a hard one (more than 4
+        steps), add the geometric stiffness of every tensed link turning about
+        its hinge, h²·T·ℓ (T its tension N, ℓ its length mm, h the step s), to
+        that hinge's armature — the part of the Newton metric a MuJoCo step
+        lacks.  Inertia only: the equilibrium is unchanged (20×3 bias
+        extension at α = 30°: 194 → 164 steps; default False: the connects'
+        physical gaps then settle to ~2e-6 mm instead of < 1e-6 mm).
     twin_dynamics : bool
         Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
         from its spectrum by ``Dynamics(rule='spectrum')``) instead of
@@ -164,6 +172,7 @@ class SimOptions:
     max_restarts: int = 8
     anderson_warm: bool = True
     stability: str = "auto"
+    geometric_armature: bool = False
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
