@@ -41,3 +41,25 @@ def test_bad_batches_are_named(twin):
         simulate_batch(twin, [])
     with pytest.raises(ValueError, match="must be finite and > 0"):
         scaled_twin(twin, (1.0, -2.0, 1.0))
+
+
+def test_batch_settles_at_the_references_equilibria_with_the_exact_forces(twin):
+    """The exact-force corrections (cosine law, moved-anchor lever) reach the rollout as qfrc_applied: every
+    set's curve is the reference solver's within 1e-6 of max R (measured 3.1–3.5e-7) and the sequential
+    driver's; without them the batch misses the reference by 4e-6–2e-5 (the twin's Taylor law)."""
+    from panto_mj.model import build_model
+    from panto_mj.solve.reference import solve_path
+    sets = [(6.5, 2.0, 2.2), (13.0, 1.0, 2.2)]
+    errs = {}
+    for exact in (True, False):
+        b = simulate_batch(twin, sets, SimOptions(points=6, exact_forces=exact), nthread=1)
+        assert b.status is BatchStatus.SETTLED
+        for i, s in enumerate(sets):
+            ref = solve_path(build_model(paper_specimen(), s, u_max=12.0), 6, "newton")
+            errs[exact, i] = np.max(np.abs(b.R[i] - ref.R[1:])) / np.max(np.abs(ref.R))
+            if exact:
+                seq = simulate(scaled_twin(twin, s), SimOptions(points=6))
+                assert np.max(np.abs(b.R[i] - seq.R)) <= 1e-6 * np.max(np.abs(seq.R))
+    assert max(errs[True, i] for i in range(2)) <= 1e-6
+    assert max(errs[False, i] for i in range(2)) > 3e-6
+    assert all(errs[False, i] > 3 * errs[True, i] for i in range(2))

@@ -16,6 +16,17 @@ load point every set starts from its own secant predictor; then rounds of
 until every set is settled (the same residual test and tolerance as
 :func:`~panto_mj.twin.quasistatic.simulate`).  The curves agree with the
 sequential runs within the settling tolerance (``tests/test_batch.py``).
+
+With ``SimOptions.exact_forces`` (the default) every set gets the sequential
+driver's exact-force corrections (:mod:`panto_mj.twin.exact`: the cosine
+bending law beyond its Taylor polynomial, the moment of the moved connect
+anchors) as ``qfrc_applied``, passed to the rollout as part of its control
+vector (``control_spec`` = ctrl + qfrc_applied) and held over a round, computed
+from the state the round starts from (with one step per round, the default,
+exactly as the sequential driver does on every step); the residual test
+includes them, so a set's settled state is an equilibrium of the paper's
+model as the sequential run's is.  The batch keeps the damped stepping (no
+Anderson mixing: the rollout runs no Python per step).
 """
 from __future__ import annotations
 
@@ -39,6 +50,8 @@ from .results import SimError, SimOptions
 __all__ = ["BatchStatus", "BatchResult", "scaled_twin", "simulate_batch"]
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
+_QFRC = int(mujoco.mjtState.mjSTATE_QFRC_APPLIED)
 
 
 class BatchStatus(enum.Enum):
@@ -147,6 +160,15 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
     m0 = sims[0].m
     nstate = mujoco.mj_stateSize(m0, _STATE)
     tdata = [mujoco.MjData(m0) for _ in range(nthread)]
+    exact = any(s.exact is not None for s in sims)
+    spec = _CTRL | (_QFRC if exact else 0)      # the rollout's control vector: ctrl, then qfrc_applied
+
+    def corrections(sim):
+        """(nv,) exact-force corrections at the set's current state (zeros when it has none), N or N·mm."""
+        if sim.exact is None:
+            return np.zeros(m0.nv)
+        sim.exact.apply(sim.d)
+        return sim.d.qfrc_applied.copy()
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=nthread) as pool:
         for k, lam in enumerate(lams):
@@ -161,10 +183,12 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
                 x0 = np.empty((len(active), nstate))
                 for r, j in enumerate(active):
                     mujoco.mj_getState(sims[j].m, sims[j].d, x0[r], _STATE)
-                ctl = np.zeros((len(active), steps_per_round, m0.nu))
+                ctl = np.zeros((len(active), steps_per_round, m0.nu + (m0.nv if exact else 0)))
                 ctl[:, :, sims[0].tw.grip_act] = ctrl[active][:, None]   # held over the round
+                if exact:
+                    ctl[:, :, m0.nu:] = np.array([corrections(sims[j]) for j in active])[:, None, :]
                 out, _ = mujoco.rollout.rollout([sims[j].m for j in active], tdata[:min(nthread, len(active))],
-                                                x0, ctl, nstep=steps_per_round)
+                                                x0, ctl, nstep=steps_per_round, control_spec=spec)
                 steps[active] += steps_per_round
                 rounds[active] += 1
 
@@ -173,7 +197,11 @@ def simulate_batch(source, sets, options: SimOptions = SimOptions(), *, steps_pe
                     sim = sims[j]
                     mujoco.mj_setState(sim.m, sim.d, out[r, -1], _STATE)
                     sim.d.ctrl[sim.tw.grip_act] = ctrl[j]      # (the state holds no controls)
+                    if sim.exact is not None:
+                        sim.exact.apply(sim.d)                 # the residual includes the corrections
                     mujoco.mj_forward(sim.m, sim.d)
+                    if sim.exact is not None:
+                        sim.exact.read_forces(sim.d)           # connect forces for the next round's lever
                     return sim.residual(), sim.reaction()
 
                 res = list(pool.map(check, enumerate(active)))
