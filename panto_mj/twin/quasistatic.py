@@ -798,6 +798,9 @@ def _least_squares(dF, f):
     return _gram_solve(dF @ dF.T, dF @ f)
 
 
+_LAPACK = []
+
+
 def _gram_solve(G, b):
     """γ solving the normal equations G·γ = b of the Anderson least squares (G: k × k Gram matrix).
 
@@ -806,11 +809,14 @@ def _gram_solve(G, b):
     between each secant and the span of the ones before — are all above 1e-10; otherwise (nearly
     dependent secants) the truncated eigen-solve: eigenvalues below 1e-14 of the largest dropped
     (singular values below 1e-7 of the largest)."""
-    from scipy.linalg.lapack import dpotrf, dpotrs
-    dg = np.sqrt(np.diag(G))
-    if np.all(dg > 0):
+    if not _LAPACK:      # imported once: a function-level import costs ~40 µs a call (SciPy's lazy loader)
+        from scipy.linalg.lapack import dpotrf, dpotrs
+        _LAPACK.extend((dpotrf, dpotrs))
+    dpotrf, dpotrs = _LAPACK
+    dg = np.sqrt(G.diagonal())
+    if dg.min() > 0:
         c, info = dpotrf(G / np.outer(dg, dg), lower=1, clean=0)
-        if info == 0 and np.min(np.diag(c)) ** 2 >= 1e-10:
+        if info == 0 and c.diagonal().min() ** 2 >= 1e-10:
             y, info = dpotrs(c, b / dg, lower=1)
             if info == 0:
                 return y / dg
