@@ -88,16 +88,18 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import math
 import sys
 import time
 
 import mujoco
 import numpy as np
 
+from .anderson import AdaptiveSettling, Relaxation, _gram_solve, _least_squares, _Secants  # noqa: F401
 from .exact import Exact
 from .options import apply_dynamics, dof_stiffness, Dynamics
-from .read import qpos_from_positions, read_twin, twin_test, Twin
+from .predict import Predicting, _affine_guess, _linear_guess  # noqa: F401
+from .read import qpos_from_positions, read_twin, twin_test, Twin  # noqa: F401
+from .stability import _check_stability, _lowest_eigenvalue, _not_settled_message, _tangent  # noqa: F401
 from .results import (PointLog, SimError, SimOptions, SimResult, SimStatus,
                       element_energies)
 
@@ -119,7 +121,7 @@ def _step(m, d):
         raise
 
 
-class Simulator:
+class Simulator(AdaptiveSettling, Predicting):
     """A twin prepared for quasi-static stepping (dynamics retuned, anchors tracked).
 
     Parameters
@@ -155,6 +157,7 @@ class Simulator:
         self.u_max = float(o.u_max_mm if o.u_max_mm is not None else tw.meta["u_max_mm"])
         self.kp = float(m.actuator_gainprm[tw.grip_act, 0])
         C = self.C = np.asarray(tw.connects, int)
+        self._all_eq = bool(len(C) and m.neq == len(C) and np.array_equal(C, np.arange(m.neq)))
         self.b1, self.b2 = m.eq_obj1id[C], m.eq_obj2id[C]
         self.a0 = m.eq_data[C, 3:6].copy()
         # residual scale: hinge rows / length of the link they turn
@@ -195,8 +198,9 @@ class Simulator:
         n = 3 * len(self.C)
         if not n:
             return
-        if d.nefc >= n and np.all(d.efc_type[:n] == _EQ):
-            ids = d.efc_id[:n:3]
+        fast = self._all_eq and d.ne == n      # every equality is a connect, all active: rows 0..n-1 in order
+        if fast or (d.nefc >= n and np.all(d.efc_type[:n] == _EQ)):
+            ids = self.C if fast else d.efc_id[:n:3]
             # measured: under the discrete integrator a connect settles with
             # efc_pos = −(1 + timeconst/h)²·efc_R·efc_force
             c = (1.0 + m.eq_solref[self.C[0], 0] / m.opt.timestep) ** 2
@@ -237,8 +241,11 @@ class Simulator:
     def set_tau(self, tau_s: float, setconst: bool = True):
         """Retune every dof to the time scale τ (s): armature k·τ², damping 2ζk·τ."""
         apply_dynamics(self.m, self.dynamics(tau_s), self.tw.grip_dof, self.tw.grip_act, self._stiff)
+        self._armature = self.m.dof_armature.copy()   # without the geometric armature (see _geometric_armature)
         self.tau = float(tau_s)
-        self._pairs = []              # the adaptive driver's secant pairs belong to the old dynamics
+        self._pairs = None            # the adaptive driver's secant pairs belong to the old dynamics
+        if getattr(self, "exact", None) is not None:
+            self.exact.refresh()      # the stiffnesses may have been edited (rupture, identification)
         if setconst:
             # mj_setConst runs kinematics at qpos0 in the data it is given: use a scratch one
             if getattr(self, "_scratch", None) is None:
@@ -294,206 +301,6 @@ class Simulator:
             if stall and n >= o.stall_steps and res > hist[-o.stall_steps] / o.stall_factor:
                 return n, res, "stalled"
         return n, res, "max_steps"
-
-    # ------------------------------------------------------------------ adaptive settling
-    def _pack(self, qpos, anchors, R):
-        """State vector of the fixed-point iteration, every entry in mm (hinges × link length, R / kp)."""
-        return np.concatenate([qpos / self.rscale, anchors[:, :2].ravel(), [R / self.kp]])
-
-    def _unpack(self, z):
-        d, m = self.d, self.m
-        nq = m.nq
-        d.qpos[:] = z[:nq] * self.rscale
-        d.qvel[:] = 0.0
-        if len(self.C):
-            a = m.eq_data[self.C, 3:6]
-            a[:, :2] = z[nq:nq + 2 * len(self.C)].reshape(-1, 2)
-            m.eq_data[self.C, 3:6] = a
-        self.R = float(z[-1] * self.kp)
-
-    def relax(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
-              tol_N: float | None = None) -> "Relaxation":
-        """Settle the grip at ``u_mm`` (mm) adaptively; returns a :class:`Relaxation`.
-
-        Each MuJoCo step from a state with zero velocity is a damped Newton
-        step of the constrained energy lacking the constraints' geometric
-        stiffness: a fixed-point map z → G(z) whose fixed point is the
-        equilibrium (z: positions, connect anchors, R).  Where plain steps
-        converge slowly (tension-dominated sheets: the missing stiffness of a
-        tensed link turning about its hinge, T·ℓ, is of the order of the
-        bending stiffness) Anderson mixing of the last ``SimOptions.anderson``
-        steps — a multisecant quasi-Newton method on the twin's own residual,
-        one MuJoCo step per iteration — supplies it.  Stagnation (the best
-        residual not halved in ``stall_steps`` steps) or divergence (residual
-        10³× the best) restarts the mixing from the best state with τ ten
-        times larger (heavier damping: shorter, safer steps), up to
-        ``tau_max_s``; a stagnation there ends the point ('stalled').  The step
-        budget is ``max_steps`` (a cap; the point ends earlier on stagnation).
-        ``tol_N`` (N) replaces the options' tolerance tol_N + tol_rel·|R|.
-        """
-        o, m, d = self.opt, self.m, self.d
-        cap = int(max_steps or o.max_steps)
-        depth = int(o.anderson)
-        self.consistent = False
-        if R_guess is not None and np.isfinite(R_guess):
-            self.R = float(R_guess)
-        if m.nq != m.nv:
-            depth = 0                     # quaternions: no linear state space to mix in
-        z = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R) if m.nq == m.nv else None
-        pairs = list(getattr(self, "_pairs", [])) if o.anderson_warm else []   # (Δf, Δg) secant pairs
-        last = None                                                            # (f, g) of the last iterate
-        carried, res_prev = len(pairs), np.inf
-        best, best_z, mark, n_best_improved = np.inf, None, np.inf, 0
-        tau0, restarts, mixed, since = self.tau, 0, 0, 0
-        res_first = None
-        for n in range(1, cap + 1):
-            if z is not None:
-                self._unpack(z)
-            pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
-            d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
-            self.step()
-            res = self.residual()
-            if res_first is None:
-                res_first = res
-            finite = np.isfinite(res) and np.isfinite(d.qpos).all()
-            R_new = self.reaction() if finite else np.nan
-            grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
-            tol = (o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)) if tol_N is None else tol_N
-            if finite and res <= tol and grip_ok and n >= o.min_steps:
-                if o.anchor_correction:
-                    self._correct_anchors()
-                if z is not None and depth:
-                    g = self._pack(d.qpos, m.eq_data[self.C, 3:6], R_new)
-                    if last is not None:
-                        pairs.append((g - z - last[0], g - last[1]))
-                    self._pairs = pairs[-depth:]     # the secant pairs carry over to the next point
-                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), R_new, d.time)
-                d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
-                if len(self.C):
-                    m.eq_data[self.C, 3:6] = pre[2]
-                self.R = R_new
-                self.consistent = True
-                return Relaxation("settled", n, res, res_first, tau0, self.tau, restarts, mixed)
-            if carried and finite and res > res_prev:
-                # the pairs of the point before mislead here: drop those still in the window
-                keep = max(0, len(pairs) - carried)
-                pairs, carried = (pairs[-keep:] if keep else []), 0
-            res_prev = res
-            if finite and res < mark / 2:
-                mark, n_best_improved = res, n
-            if finite and res < best:
-                best, best_z = res, (z if z is not None else None)
-            self.R = R_new
-            if o.anchor_correction and finite:
-                self._correct_anchors()
-            diverged = (not finite) or res > 1e3 * best
-            stalled = n - n_best_improved >= o.stall_steps
-            if diverged or stalled:
-                # restart the mixing from the best state; heavier damping on divergence or on the
-                # second stagnation in a row (τ changes the connects' regulariser: the residuals
-                # before and after are not comparable, so the best is forgotten, not its state)
-                restarts += 1
-                since += 1
-                at_max = self.tau * 10 > o.tau_max_s * (1 + 1e-9)
-                if (diverged or since >= 2) and not at_max:
-                    self.set_tau(self.tau * 10)
-                    best, mark, since = np.inf, np.inf, 0
-                elif at_max and (stalled and since >= 2 or not finite) or restarts > o.max_restarts:
-                    outcome = "unstable" if not finite else "stalled"
-                    self._restore_best(best_z, pre)
-                    return Relaxation(outcome, n, best if finite else np.inf, res_first, tau0, self.tau,
-                                      restarts, mixed)
-                pairs, last, carried = [], None, 0
-                n_best_improved, mark = n, min(mark, best)
-                if best_z is not None:
-                    z = best_z.copy()
-                    continue
-                z = None
-                d.qpos[:], d.qvel[:] = pre[0], 0.0
-                continue
-            if z is None:
-                continue
-            g = self._pack(d.qpos, m.eq_data[self.C, 3:6], self.R)
-            f = g - z
-            if last is not None:
-                pairs.append((f - last[0], g - last[1]))
-                if len(pairs) > depth:
-                    carried = max(0, carried - (len(pairs) - depth))
-                    del pairs[:-depth]
-            last = (f, g)
-            if depth and pairs:
-                dF = np.array([p[0] for p in pairs])
-                dG = np.array([p[1] for p in pairs]).T
-                gamma = _least_squares(dF, f)
-                z = g - dG @ gamma
-                mixed += 1
-            else:
-                z = g
-        self._restore_best(best_z, None)
-        return Relaxation("max_steps", cap, best, res_first, tau0, self.tau, restarts, mixed)
-
-    def _restore_best(self, best_z, pre):
-        """Leave the twin in the best state seen (measured by :meth:`measure` afterwards)."""
-        if best_z is not None:
-            self._unpack(best_z)
-        elif pre is not None:
-            self.d.qpos[:], self.d.qvel[:] = pre[0], 0.0
-        self.consistent = False
-
-    def secant(self, hist, lam):
-        """Start from the secant extrapolation to ``lam`` of the last two settled states in ``hist``
-        ((λ, state) pairs): positions and connect anchors extrapolated, velocities zeroed.
-        Returns the extrapolated grip reaction (N), or None when the two λ coincide."""
-        (l1, s1), (l2, s2) = hist[-2], hist[-1]
-        self.restore(s2)
-        if abs(l2 - l1) <= 1e-15:
-            return None
-        w = (lam - l2) / (l2 - l1)
-        self.d.qpos[:] = s2[0] + w * (s2[0] - s1[0])
-        self.d.qvel[:] = 0.0
-        if len(self.C):
-            self.m.eq_data[self.C, 3:6] = s2[2] + w * (s2[2] - s1[2])
-        return s2[3] + w * (s2[3] - s1[3])
-
-    def extrapolate(self, hist, lam, order: int = 2, tangent=None):
-        """Start from the Lagrange extrapolation to ``lam`` of the last ``order`` + 1 settled states in
-        ``hist`` ((λ, state) pairs; fewer when ``hist`` is shorter): positions, connect anchors and R
-        extrapolated, velocities zeroed.  Order 1 is :meth:`secant`, or, from the rest state with
-        ``tangent`` (dq/dλ at rest), the quadratic through rest, that tangent and the last state.
-        Returns the extrapolated R (N), or None when two λ coincide."""
-        p = min(int(order), len(hist) - 1)
-        if p == 1 and tangent is not None and hist[0][0] == 0.0 and not np.any(hist[0][1][0]):
-            # from rest with a known tangent t (qpos per unit λ): q = λ·t + (q₁ − λ₁·t)·(λ/λ₁)²
-            R = self.secant(hist, lam)
-            (l1, s1) = hist[-1]
-            if R is not None and l1 > 0:
-                self.d.qpos[:] = lam * tangent + (s1[0] - l1 * tangent) * (lam / l1) ** 2
-            return R
-        if p <= 1:
-            return self.secant(hist, lam)
-        pts = hist[-(p + 1):]
-        ls = [float(lk) for lk, _ in pts]
-        self.restore(pts[-1][1])
-        if min(abs(a - b) for i, a in enumerate(ls) for b in ls[i + 1:]) <= 1e-15:
-            return None
-        w = [math.prod((lam - lj) / (li - lj) for j, lj in enumerate(ls) if j != i) for i, li in enumerate(ls)]
-        self.d.qpos[:] = sum(wi * st[0] for wi, (_, st) in zip(w, pts))
-        self.d.qvel[:] = 0.0
-        if len(self.C):
-            self.m.eq_data[self.C, 3:6] = sum(wi * st[2] for wi, (_, st) in zip(w, pts))
-        return float(sum(wi * st[3] for wi, (_, st) in zip(w, pts)))
-
-    def first_guess(self, lam, linear=True):
-        """Pose the twin for the first load point ``lam`` from rest: the linear response of its model
-        (``linear``; see :func:`_linear_guess`) or, failing that, the affine stretch along the test's
-        travel.  Returns dq/dλ at rest (qpos per unit λ) from the linear response, else None."""
-        u = lam * self.u_max
-        guess = _linear_guess(self.tw, u) if linear else None
-        tangent_ok = guess is not None
-        if not tangent_ok:
-            guess = _affine_guess(self.tw.lattice, u, twin_test(self.tw))
-        self.d.qpos[:] = qpos_from_positions(self.tw, guess)
-        return self.d.qpos / lam if tangent_ok and lam != 0 else None
 
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
@@ -661,150 +468,6 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
-
-
-def _not_settled_message(sim, k, lam, steps, outcome, res, options) -> str:
-    """Why point k did not settle and what would help; says whether the sheet is past a stability limit
-    (the lowest eigenvalue of the tangent of the twin's model at the twin's state, from its metadata)."""
-    head = (f"point {k + 1} (λ = {lam:g}, u = {lam * sim.u_max:.4g} mm) did not settle: {outcome} after "
-            f"{steps} steps, residual {res:.3g} N > tol {options.tol_N:g} N (τ up to {sim.tau:g} s)")
-    lam_min = _lowest_eigenvalue(sim, lam)
-    if lam_min is not None and lam_min < 0:
-        return (head + f"; the tangent stiffness of the sheet has a negative eigenvalue ({lam_min:.3g} N/mm) "
-                f"there: the displacement-controlled path is unstable (a snap or a bifurcation), no "
-                f"quasi-static state to settle into. Every settled point before it is kept; follow the path "
-                f"with the arc-length solver (`panto-mj reference --method riks`), add or enlarge an imperfection "
-                f"(e.g. `generate --misalignment`) or stop the travel before it")
-    tail = "" if lam_min is None else f" (the sheet is stable there: lowest tangent eigenvalue {lam_min:.3g} N/mm)"
-    return (head + tail + "; use more points (smaller increments), a looser --tol, or a larger --max-steps")
-
-
-def _check_stability(sim, options) -> bool:
-    """Whether to check a settled point's stability: ``options.stability`` 'always', 'never', or 'auto' —
-    in a compression test or whenever the machine pushes (R < 0, tension positive), where sheets buckle."""
-    if options.stability == "auto":
-        if getattr(sim, "_compression", None) is None:
-            sim._compression = twin_test(sim.tw).kind == "compression"
-        return sim.R < 0 or sim._compression
-    return options.stability == "always"
-
-
-def _tangent(sim, lam):
-    """Tangent stiffness (N/mm, sparse) of the twin's model (its metadata) at the twin's current state, or None."""
-    from ..model.assembly import Stiffness, build_model
-    model = getattr(sim, "_diag_model", None)
-    try:
-        if model is None:
-            meta = sim.tw.meta
-            st = meta.get("stiffness") or {}
-            model = sim._diag_model = build_model(
-                sim.tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]), u_max=sim.u_max,
-                bending=meta.get("bending") or "cosine", test=twin_test(sim.tw))
-        return model.evaluate(model.displacements(sim.tw.positions(sim.d)), float(lam)).K
-    except (KeyError, TypeError, ValueError, ArithmeticError, IndexError):
-        return None
-
-
-def _lowest_eigenvalue(sim, lam, negative_only=False):
-    """Lowest eigenvalue (N/mm) of the tangent of the twin's model at the twin's current state, or None.
-
-    ``negative_only``: on large tangents first count the negative pivots of a symmetric
-    (diagonal-pivot) SuperLU factorisation (Sylvester's inertia) and, when there are none, estimate
-    λ_min by eight inverse iterations on it (a Rayleigh quotient: an upper bound)."""
-    import scipy.sparse.linalg as spla
-    K = _tangent(sim, lam)
-    if K is None:
-        return None
-    try:
-        if K.shape[0] <= 400:
-            A = K.toarray()
-            return float(np.linalg.eigvalsh(A)[0])
-        if negative_only:
-            lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                           options={"SymmetricMode": True})
-            if not np.any(lu.U.diagonal() < 0):
-                # positive definite: λ_min by a few inverse iterations on that factorisation
-                v = np.random.default_rng(0).normal(size=K.shape[0])
-                for _ in range(8):
-                    v = lu.solve(v)
-                    v /= np.linalg.norm(v)
-                return float(v @ (K @ v))
-        # the eigenvalues nearest zero (shift-invert): one that crossed zero at a bifurcation is among them
-        return float(np.min(spla.eigsh(K.tocsc(), k=min(4, K.shape[0] - 2), sigma=0.0, which="LM",
-                                       return_eigenvectors=False)))
-    except (RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError, spla.ArpackError):
-        return None
-
-
-def _least_squares(dF, f):
-    """γ minimising |f − dFᵀγ| (dF: k × N, k ≤ ~16 ≪ N) by the k × k normal equations, truncated where
-    the Gram matrix is singular to 1e-14 of its largest eigenvalue (singular values below 1e-7 of the
-    largest dropped); ~5× cheaper than an SVD of the N × k matrix on 20×3."""
-    G = dF @ dF.T
-    w, V = np.linalg.eigh(G)
-    keep = w > 1e-14 * max(w[-1], 1e-300)
-    return V[:, keep] @ ((V[:, keep].T @ (dF @ f)) / w[keep])
-
-
-@dataclasses.dataclass
-class Relaxation:
-    """What :meth:`Simulator.relax` did at one point: outcome ('settled', 'stalled', 'max_steps',
-    'unstable'), MuJoCo steps, final (best) and first residual (N), τ at the start and end (s),
-    restarts (stagnation or divergence: mixing reset, τ × 10) and Anderson-mixed steps."""
-
-    outcome: str
-    steps: int
-    residual_N: float
-    first_residual_N: float
-    tau_start_s: float
-    tau_end_s: float
-    restarts: int
-    mixed: int
-
-
-def _linear_guess(tw, u_mm):
-    """Points of the linear response to the travel ``u_mm`` (mm) of the paper's model of the twin, or None.
-
-    The model of the lattice, stiffnesses a, b, s, bending law and test in the
-    twin's metadata (per-element edits of the file are ignored: this is only
-    a predictor); one sparse solve with its tangent at rest (Eq. 6 at q = 0):
-    dq = −K⁻¹·∂s/∂λ·λ.  On 60×10 the first point then takes 3 MuJoCo steps
-    instead of 8 from the affine stretch.  None when the metadata lacks them.
-    """
-    from ..model.assembly import Stiffness, build_model
-    from ..solve.solvers import factorize
-    meta = tw.meta
-    st = meta.get("stiffness") or {}
-    try:
-        model = build_model(tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
-                            u_max=float(meta["u_max_mm"]), bending=meta.get("bending") or "cosine",
-                            test=twin_test(tw))
-        lam = float(u_mm) / float(model.u_max)
-        ev = model.evaluate(np.zeros(model.n), 0.0)
-        dq = -factorize(ev.K)(ev.dsdl) * lam           # the reference solver's symmetric-mode SuperLU
-    except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError, np.linalg.LinAlgError):
-        return None
-    X = model.positions(dq, lam).reshape(-1, 2)
-    if not np.all(np.isfinite(X)) or X.shape != tw.lattice.X0.shape:
-        return None
-    return X
-
-
-def _affine_guess(lat, u_mm, test=None):
-    """Points moved along the test's travel in proportion to their distance from the left grip, mm.
-
-    The machine's points (right grip, or the point load's node) move exactly u_mm, the left grip not.
-    """
-    from ..model.loading import BIAS
-    test = test or BIAS
-    X = lat.X0.copy()
-    moved = lat.right_grip if len(lat.right_grip) else np.array([test.loaded_node(lat)])
-    x0, x1 = X[lat.left_grip, 0].max(), X[moved, 0].min()
-    f = np.clip((lat.X0[:, 0] - x0) / (x1 - x0), 0.0, 1.0)
-    f[moved] = 1.0
-    f[lat.left_grip] = 0.0
-    X += u_mm * f[:, None] * test.direction
-    return X
 
 
 class _Progress:
