@@ -83,7 +83,7 @@ class ModelSpec:
         Parameters held at given values (not fitted).
     test : LoadCase
         The test the specimen is put through (bias extension by default).
-    dynamics : Dynamics, optional
+    dynamics : panto_mj.model.dynamic.Dynamics, optional
         Mass and damping (:mod:`panto_mj.model.dynamic`): adds ``alpha`` (1/s) and
         ``beta`` (s) to the parameters and is applied after the effects; None: quasi-static.
     """

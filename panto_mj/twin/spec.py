@@ -40,7 +40,7 @@ def model_to_spec(model: Model, *, layout: str = "star", visual: VisualOptions =
         one connect per segment midpoint) — the cheapest on large lattices.
     visual : VisualOptions
         Drawing sizes, mm.
-    dynamics : Dynamics
+    dynamics : panto_mj.twin.options.Dynamics
         Integrator settings and per-dof armature/damping time scale, s.
     name : str, optional
         Model name (default from the lattice).
