@@ -111,3 +111,21 @@ def test_candidate_fits_are_handed_out_history_first_and_returned_in_order():
     _Timed.ran.clear()
     assert run_tasks(tasks, 1) == ["elastic1", "friction", "elastic2", "viscosity"]
     assert _Timed.ran == ["friction", "viscosity", "elastic1", "elastic2"]
+
+
+@pytest.mark.slow
+def test_diagnosis_is_the_same_on_one_and_two_workers():
+    """Candidate fits spread over 2 processes give the report of 1 process (timings aside)."""
+    from pathlib import Path
+
+    from panto_mj.discover.diagnose import diagnose
+    from panto_mj.io.recording import read_recording
+    rec = read_recording(Path(__file__).resolve().parents[1] / "data" / "concealed" / "rec_07")
+
+    def untimed(x):
+        if isinstance(x, dict):
+            return {k: untimed(v) for k, v in x.items() if not k.endswith("seconds")}
+        return [untimed(v) for v in x] if isinstance(x, list) else x
+    one, two = diagnose([rec], jobs=1).report, diagnose([rec], jobs=2).report
+    assert untimed(one) == untimed(two)
+    assert [e["name"] for e in one["effects"]] == ["pivot_friction"]      # rec_07: τ_f = 0.02 N·mm

@@ -16,6 +16,10 @@ built from it is identical on every executor as long as ``fn`` is a pure
 function of its item (seeds travel inside the items).  ``progress(done,
 total, index)`` and ``on_result(index, result)`` are called in this process
 as each task finishes (in the order they finish).
+
+Local worker processes die with their parent (:mod:`panto_mj.parallel.lifetime`): a
+run killed by a batch scheduler or CI (SIGKILL, SIGTERM) or interrupted (Ctrl+C,
+SIGINT) leaves no worker behind.
 """
 from __future__ import annotations
 
@@ -23,6 +27,7 @@ import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from ..errors import InputError
+from .lifetime import stop_workers, worker_init
 
 __all__ = ["Executor", "LocalExecutor", "DaskExecutor", "get_executor", "ExecutorError", "ENV"]
 
@@ -76,12 +81,20 @@ class LocalExecutor(Executor):
                 out[i] = fn(x)
                 _report(progress, on_result, i + 1, n, i, out[i])
             return out
-        with ProcessPoolExecutor(max_workers=min(self.workers, n)) as ex:
+        ex = ProcessPoolExecutor(max_workers=min(self.workers, n), initializer=worker_init,
+                                 initargs=(os.getpid(),))
+        try:
             futs = {ex.submit(fn, x): i for i, x in enumerate(items)}
             for done, f in enumerate(as_completed(futs), 1):
                 i = futs[f]
                 out[i] = f.result()
                 _report(progress, on_result, done, n, i, out[i])
+        except BaseException:
+            # an error, Ctrl+C or SIGINT here: the workers still running other tasks are stopped,
+            # not waited for (a plain ``with`` would wait for every queued task)
+            stop_workers(ex)
+            raise
+        ex.shutdown(wait=True)
         return out
 
 
