@@ -36,6 +36,9 @@ WOULD_IDENTIFY = {
     "defect_factor": "node positions around the defect (the local distortion)",
     "k2_axial": "a test that stretches the fibres further, with node positions",
     "kappa_shear": "a test to larger shear angles (the locking rise)",
+    "psi_jam": "a test to larger shear angles, closer to the jam angle (the locking rise)",
+    "tau_c": "an unloading branch (the hysteresis loop of crossing friction)",
+    "psi_c": "closely spaced samples in the first mm of travel (where the crossings stick), or an unloading branch",
 }
 
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Quadratic", "Cosine", "Polynomial", "Huber", "Exponential"]
+__all__ = ["Quadratic", "Cosine", "Polynomial", "Huber", "Exponential", "Jam"]
 
 
 @dataclass(frozen=True)
@@ -110,3 +110,41 @@ class Exponential:
         cx = c * x
         ex = np.exp(cx)
         return k * (np.expm1(cx) - cx) / c**2, k * np.expm1(cx) / c, k * ex
+
+
+@dataclass(frozen=True)
+class Jam:
+    """Locking at a jam angle: e = −½·k·x_j²·ln(1 − (x/x_j)²), torque k·x/(1 − (x/x_j)²).
+
+    A woven fabric sheared towards its jam angle (the yarns of one family touch their neighbours):
+    the tangent stiffness k·(1 + r²)/(1 − r²)², r = x/x_j, is k at x = 0 (the quadratic pivot law,
+    seed paper Eq. 3) and rises without bound as |x| → x_j — a barrier, where a quartic law
+    (:class:`Polynomial`, c4 = 1/x_j² is this law's Taylor series to x⁴) stays finite.  Beyond
+    |x| = :attr:`cap`·x_j the law continues with the energy's second-order Taylor series at that
+    point (C² continuous, tangent k·(1 + ρ²)/(1 − ρ²)² ≈ 190·k for ρ = 0.95), so a Newton step that
+    overshoots the jam angle sees a finite, convex energy instead of a logarithm of a negative number.
+
+    Parameters
+    ----------
+    x_jam : float
+        Jam angle x_j (rad for a pivot angle, measured from the rest angle), > 0.
+    """
+
+    x_jam: float = 1.0
+    cap: float = 0.95
+
+    def terms(self, x, k):
+        xj = float(self.x_jam)
+        if not xj > 0:
+            raise ValueError(f"Jam law: x_jam = {xj!r} rad, need > 0")
+        x = np.asarray(x, float)
+        xc = self.cap * xj
+        ax = np.abs(x)
+        inside = ax <= xc
+        xi = np.where(inside, x, np.sign(x) * xc)              # the point where the barrier is evaluated
+        r2 = (xi / xj) ** 2
+        e = -0.5 * k * xj * xj * np.log1p(-r2)
+        de = k * xi / (1.0 - r2)
+        d2e = k * (1.0 + r2) / (1.0 - r2) ** 2
+        d = x - xi                                              # 0 inside; beyond the cap, the overshoot
+        return e + de * d + 0.5 * d2e * d * d, de + d2e * d, d2e * np.ones_like(x)

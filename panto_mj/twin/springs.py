@@ -25,7 +25,7 @@ import numpy as np
 from ..model.assembly import Model, build_model
 from ..model.loading import test_of
 from ..model.dissipative import PrandtlAngle, ViscousAngle
-from ..model.laws import Cosine, Exponential, Polynomial, Quadratic
+from ..model.laws import Cosine, Exponential, Jam, Polynomial, Quadratic
 from ..model.terms import Angle, Axial, Tie
 from .options import _wrap, MjcfError
 
@@ -46,8 +46,15 @@ def _law_poly(law, where):
         c = float(law.c)
         return np.array([1.0, c / 2.0, c * c / 6.0]), {"law": "Exponential", "law_params": {"c": c},
                                                        "truncation": "taylor4"}
+    if isinstance(law, Jam):
+        # −½·k·x_j²·ln(1 − x²/x_j²) = k·(x²/2 + x⁴/(4·x_j²) + x⁶/(6·x_j⁴) + …): to x⁴ it is the quartic
+        # law (k, 0, k/x_j²); the truncation error k·x⁶/(6·x_j⁴)·(1 + O(x²/x_j²)) grows without bound
+        # near the jam angle, where a cubic stiffness polynomial cannot follow a barrier
+        xj = float(law.x_jam)
+        return np.array([1.0, 0.0, 1.0 / (xj * xj)]), {"law": "Jam", "law_params": {"x_jam": xj},
+                                                      "truncation": "taylor4"}
     raise MjcfError(f"{where}: spring law {law!r} has no MJCF form; MuJoCo's stiffness is a "
-                    f"cubic polynomial of the strain (use Quadratic, Polynomial, Cosine or Exponential)")
+                    f"cubic polynomial of the strain (use Quadratic, Polynomial, Cosine, Exponential or Jam)")
 
 
 
