@@ -18,7 +18,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import lapack
 
-from .solvers import factorize
+from .solvers import SPARSE_ABOVE, factorize
 
 __all__ = ["Sensitivity", "SensitivityError", "REL_STEP"]
 
@@ -105,7 +105,7 @@ class _Assembly:
     (Eq. 6), kept here family by family.
     """
 
-    DENSE_UP_TO = 600   # unknowns; above, family tangents are sparse (CSR)
+    DENSE_UP_TO = SPARSE_ABOVE   # unknowns; above, family tangents are sparse (CSR) and SuperLU solves
 
     def __init__(self, model):
         self.n = n = model.n

@@ -94,9 +94,17 @@ class Trace:
         self.log.append(Step(float(lam), int(iterations), float(residual), float(m)))
 
 
+SPARSE_ABOVE = 200   # unknowns; a sparse K with more is factorised by SuperLU, else by dense LU
+
+
 def factorize(K):
-    """A solve function for K (dense LU for small or dense K, SuperLU otherwise)."""
-    if sp.issparse(K) and K.shape[0] > 600:
+    """A solve function for K (dense LU for small or dense K, SuperLU otherwise).
+
+    The cross-over :data:`SPARSE_ABOVE`: on the lattice tangents (about 12 nonzeros per row) dense
+    getrf and SuperLU cost the same near 200 unknowns; at 342 (12×2) SuperLU is 3–5× faster
+    (benchmarks/discovery_speed.py).
+    """
+    if sp.issparse(K) and K.shape[0] > SPARSE_ABOVE:
         lu = spl.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                       options={"SymmetricMode": True})
         return lu.solve
