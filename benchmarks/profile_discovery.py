@@ -43,7 +43,7 @@ def case(name):
     raise SystemExit(f"unknown case {name!r}: real or cycle12x2")
 
 
-class _Stop(Exception):
+class _Stop(BaseException):       # not an Exception: the candidate fits catch those
     pass
 
 
@@ -57,6 +57,7 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--seconds", type=float, default=0.0)
     ap.add_argument("--top", type=int, default=45)
+    ap.add_argument("--physics", default="default", help="candidate library: default or woven")
     args = ap.parse_args()
     rec = case(args.case)
     prof = cProfile.Profile()
@@ -67,7 +68,7 @@ def main():
     stopped = False
     prof.enable()
     try:
-        d = diagnose([rec], jobs=1)
+        d = diagnose([rec], jobs=1, physics=args.physics)
     except _Stop:
         stopped, d = True, None
     finally:

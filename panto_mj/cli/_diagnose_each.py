@@ -19,10 +19,11 @@ SUMMARY = ["recording", "status", "verdict", "effect", "base_chi2_dof", "improve
 def diagnose_one(item) -> dict:
     """Executor task: diagnose one recording (candidate fits in this worker, one process)."""
     from ..discover.diagnose import diagnose
-    rec, plots, write_outputs = item
+    rec, plots, write_outputs, *more = item
+    physics = more[0] if more else "default"
     t0 = time.perf_counter()
     try:
-        diag = diagnose([rec], jobs=1)
+        diag = diagnose([rec], jobs=1, physics=physics)
         rep = diag.report
         rep["recordings"] = [str(rec.path)]
         write_outputs(diag, plots)
@@ -65,7 +66,9 @@ def run_each(args, write_outputs) -> int:
         raise UserError(f"--each: several recordings are named {', '.join(dup)}; their reports would collide")
     recs = [read_recording(p) for p in paths]          # bad files are refused before any work starts
     out.mkdir(parents=True, exist_ok=True)
-    items = [(r, str(Path(args.plots) / s) if args.plots else None, write_outputs) for r, s in zip(recs, stems)]
+    physics = getattr(args, "physics", "default")
+    items = [(r, str(Path(args.plots) / s) if args.plots else None, write_outputs, physics)
+             for r, s in zip(recs, stems)]
     try:
         ex = get_executor(args.scheduler, args.jobs)
     except ExecutorError as e:

@@ -23,6 +23,9 @@ def add_arguments(p):
     p.add_argument("--each", action="store_true",
                    help="diagnose every recording on its own (--out is then a folder: NAME.json per "
                         "recording and summary.csv; --jobs recordings at a time, --plots PLOTS/NAME/)")
+    p.add_argument("--physics", default="default", choices=["default", "woven"],
+                   help="candidate effects: default (pantographic sheets) or woven (a woven fabric: crossing "
+                        "friction with its stick range and shear locking at a jam angle)")
     p.add_argument("--scheduler", default=None, metavar="tcp://HOST:8786",
                    help="with --each: run the diagnoses on a dask.distributed cluster (default: "
                         "$DASK_SCHEDULER_ADDRESS if set, else local processes)")
@@ -54,7 +57,7 @@ def run(args) -> int:
         return run_each(args, write_outputs)
     recs = [read_recording(r) for r in args.recordings]
     progress = None if args.quiet else (lambda t: print("  " + t, file=sys.stderr, flush=True))
-    diag = diagnose(recs, jobs=args.jobs, progress=progress)
+    diag = diagnose(recs, jobs=args.jobs, progress=progress, physics=args.physics)
     rep = diag.report
     rep["recordings"] = [str(r.path) for r in recs]
     wrote = write_outputs(diag, args.plots, args.write_model)

@@ -37,7 +37,7 @@ from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
 from .rupture_report import attach_rupture
-from .search import CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
+from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
@@ -86,11 +86,11 @@ def _check(recs):
                              "misfit against noise")
 
 
-def _pool(recs, base, located, jobs, say, max_defects):
+def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
     """Stage 1 (screen every candidate) and stage 2 (refit the best few with every parameter free)."""
     lat = recs[0].lattice
     start = {k: base.params[k] for k in ("a", "b", "s")}
-    cands, locs, skipped = candidate_effects(recs, located, max_defects, base=base)
+    cands, locs, skipped = candidate_effects(recs, located, max_defects, base=base, physics=physics)
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
     k16 = eq16(1700.0, 0.4, lat)
     extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
@@ -137,7 +137,7 @@ def _cand_row(c, base, screened_only=False):
 
 
 def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effects=3,
-             force_search=False, executor=None) -> Diagnosis:
+             force_search=False, executor=None, physics="default") -> Diagnosis:
     """Diagnose one or more recordings of one specimen (see the module docstring).
 
     Parameters
@@ -155,10 +155,15 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
         Search for effects even when the base model fits to noise (threshold calibration).
     executor : :class:`panto_mj.parallel.Executor`, optional
         Where the candidate fits run (then ``jobs`` is ignored): local processes or a dask cluster.
+    physics : str
+        The library of candidate effects (:data:`panto_mj.discover.search.LIBRARIES`): ``default``
+        (pantographic sheets) or ``woven`` (woven fabrics: crossing friction, shear locking).
     """
     t0 = time.perf_counter()
     recs = list(recordings)
     _check(recs)
+    if physics not in LIBRARIES:
+        raise InputError(f"physics = {physics!r}: use one of {', '.join(LIBRARIES)}")
     lat = recs[0].lattice
     jobs = executor if executor is not None else (jobs or os.cpu_count() or 1)
     sig = [estimate_sigma(r) for r in recs]
@@ -178,14 +183,14 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
               "tests": {k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
               "selection": {"criterion": "per-channel likelihood, σ profiled, BIC penalty",
                             "decisive_if_delta_bic_below": -D_CRIT, "false_discovery_target": FDR_TARGET,
-                            "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE},
+                            "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE, "physics": physics},
               "explanation": ""}
     if located["fits_to_noise"] and not force_search:
         report["explanation"] = explain(report, base, located, note)
         report["seconds"] = round(time.perf_counter() - t0, 2)
         return Diagnosis(report, base, None, recs, located, time.perf_counter() - t0)
 
-    screen, pool, skipped = _pool(recs, base, located, jobs, say, max_defects)
+    screen, pool, skipped = _pool(recs, base, located, jobs, say, max_defects, physics)
     t_sel = time.perf_counter()
     sel = forward_backward(recs, base, pool, screened=screen, jobs=jobs, progress=say, max_effects=max_effects)
     full = {c["label"] for c in pool}

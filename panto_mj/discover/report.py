@@ -14,7 +14,7 @@ import numpy as np
 from .selection import D_CRIT, FDR_TARGET, channel_chi2
 
 __all__ = ["FORMAT", "fit_block", "effect_entry", "alternatives", "separating_test", "chi2_dof_per_channel",
-           "explain", "removed_fraction", "ALT_WITHIN"]
+           "explain", "removed_fraction", "ALT_WITHIN", "degeneracy"]
 
 FORMAT = "panto-diagnosis/2"
 ALT_WITHIN = 6.0        # BIC units: candidates this close to a chosen effect are alternatives
@@ -70,8 +70,32 @@ def removed_fraction(base, res) -> dict:
     return out
 
 
+def degeneracy(res) -> dict | None:
+    """How a fit is degenerate, or None: the parameters it ran to a bound of their range.
+
+    A fit whose best point has a stiffness at a bound is not a measurement of it: any value beyond
+    fits as well (or better), so the number is the bound.  The base fit of a curve the base model
+    cannot make (a measured fabric curve, say) is typically of this kind.  Returns
+    ``{"at_bounds": {name: "lower bound 0.001 N/mm"}, "note": text}``.
+    """
+    flags = getattr(res, "identifiability", None) or {}
+    at = {}
+    for k, v in flags.items():
+        hit = [r for r in v.get("reasons", []) if r.startswith("at its ")]
+        if hit:
+            at[k] = hit[0][len("at its "):]
+    if not at:
+        return None
+    names = ", ".join(f"{k} ({v})" for k, v in at.items())
+    return {"at_bounds": at,
+            "note": (f"degenerate fit: {names} ran to the edge of the range, so the values reported for "
+                     f"{', '.join(at)} are bounds, not measurements; the model cannot make this curve with "
+                     f"any value of {'it' if len(at) == 1 else 'them'}")}
+
+
 def fit_block(res, effects=()):
-    """a, b, s, effect parameters, their standard errors, χ²/dof (all and per channel), RMS, flags."""
+    """a, b, s, effect parameters, their standard errors, χ²/dof (all and per channel), RMS, flags;
+    ``status`` 'degenerate' with ``degenerate`` (:func:`degeneracy`) when parameters ran to bounds."""
     out = {k: res.params[k] for k in ("a", "b", "s")}
     for n in res.names:
         out.setdefault(n, res.params[n])
@@ -83,6 +107,10 @@ def fit_block(res, effects=()):
     flags = getattr(res, "identifiability", None)
     if flags:
         out["not_identified"] = flags
+    deg = degeneracy(res)
+    out["status"] = "degenerate" if deg else "determined"
+    if deg:
+        out["degenerate"] = deg
     return out
 
 
@@ -150,8 +178,17 @@ def _flags(block):
 def explain(rep, base, loc, sigma_note):
     """The paragraph for a lab note (names at most three candidates, counts the rest)."""
     ch = ", ".join(f"{k} χ²/dof {t['chi2_dof']:.2f}" for k, t in loc["channels"].items())
-    text = (f"{sigma_note} The base model (a = {base.params['a']:.4g} N/mm, b = {base.params['b']:.4g} N·mm, "
-            f"s = {base.params['s']:.4g} N·mm) ")
+    deg = rep["base_fit"].get("degenerate")
+    if deg:      # the base fit's a, b or s at a bound are not measurements: say so instead of quoting them
+        rest = ", ".join(f"{k} = {base.params[k]:.4g} {u}" for k, u in (("a", "N/mm"), ("b", "N·mm"),
+                                                                          ("s", "N·mm"))
+                         if k not in deg["at_bounds"])
+        text = (f"{sigma_note} The base model has no proper fit to this curve: its best fit is degenerate "
+                f"({', '.join(f'{k} at its {v}' for k, v in deg['at_bounds'].items())}"
+                + (f"; {rest}" if rest else "") + "), and it ")
+    else:
+        text = (f"{sigma_note} The base model (a = {base.params['a']:.4g} N/mm, b = {base.params['b']:.4g} N·mm, "
+                f"s = {base.params['s']:.4g} N·mm) ")
     if rep["verdict"] == "none":
         return text + (f"fits the recording to its noise level ({ch}). No missing physics is needed to "
                        "explain these data.") + _flags(rep["base_fit"])

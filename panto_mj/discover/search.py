@@ -18,14 +18,28 @@ from scipy.linalg import LinAlgWarning
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.forward import Forward
 from ..identify.starts import grid_starts, search
-from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance, PivotFriction, PivotPlasticity,
-                             PivotViscosity, ShearNonlinearity, all_locations)
+from ..errors import InputError
+from ..model.effects import (AxialNonlinearity, CrossingFriction, GripCompliance, PivotCompliance, PivotFriction,
+                             PivotPlasticity, PivotViscosity, ShearLocking, ShearNonlinearity, all_locations)
 from ..model.effects.compose import compose
 from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
 from .rupture_effect import is_rupture
 
-__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned"]
+__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned",
+           "LIBRARIES"]
+
+#: The candidate effects a diagnosis screens, by the physics of the specimen.  ``default``: the
+#: pantographic sheet (the library the selection threshold was calibrated on).  ``woven``: a woven
+#: fabric in bias extension (yarns turning about their crossings): crossing friction with its stick
+#: range instead of pivot friction, shear locking at a jam angle instead of the quartic shear law; the
+#: same number of candidates, so the multiple-comparison load on the threshold is the same.
+LIBRARIES = {
+    "default": (PivotViscosity, PivotFriction, PivotPlasticity, PivotCompliance, GripCompliance,
+                AxialNonlinearity, ShearNonlinearity),
+    "woven": (PivotViscosity, CrossingFriction, PivotPlasticity, PivotCompliance, GripCompliance,
+              AxialNonlinearity, ShearLocking),
+}
 
 
 class CoarseForward(Forward):
@@ -36,8 +50,10 @@ class CoarseForward(Forward):
         super().__init__(recording, spec, max_points=16)
 
 
-def candidate_effects(recs, located, max_defects=24, base=None, places_per_kind=4):
+def candidate_effects(recs, located, max_defects=24, base=None, places_per_kind=4, physics="default"):
     """(effects, defect locations, skipped) to try; rate effects only when every recording has time.
+
+    ``physics``: a key of :data:`LIBRARIES` (the candidate effects).
 
     On a lattice with more than ``max_defects`` places, the ``places_per_kind`` pivots and segments
     that Rao's score test ranks best at the fit ``base`` are screened
@@ -46,8 +62,10 @@ def candidate_effects(recs, located, max_defects=24, base=None, places_per_kind=
     lat = recs[0].lattice
     has_time = all(r.t_s is not None for r in recs)
     cands, skipped = [], []
-    for e in (PivotViscosity(), PivotFriction(), PivotPlasticity(), PivotCompliance(), GripCompliance(),
-              AxialNonlinearity(), ShearNonlinearity()):
+    if physics not in LIBRARIES:
+        raise InputError(f"physics = {physics!r}: use one of {', '.join(LIBRARIES)} (woven: a woven fabric, "
+                         f"crossing friction and shear locking)")
+    for e in (cls() for cls in LIBRARIES[physics]):
         if e.needs_time and not has_time:
             skipped.append({"name": e.name, "skipped": "needs t_s (time) in the recording"})
             continue
