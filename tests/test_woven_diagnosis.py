@@ -53,3 +53,12 @@ def test_a_fit_at_bounds_is_reported_degenerate_not_as_values(monkeypatch):
     assert "bounds, not measurements" in blk["degenerate"]["note"]
     inside = _res(np.log([6.5, 2.0, 2.2]), lo, hi, ["a", "b", "s"])
     assert fit_block(inside)["status"] == "determined" and degeneracy(inside) is None
+
+
+def test_cli_names_the_physics_libraries(capsys, tmp_path):
+    from panto_mj.cli import main
+    with pytest.raises(SystemExit) as exc:
+        main(["diagnose", str(REAL) + ".csv", "--physics", "fabric", "--out", str(tmp_path / "r.json")])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "woven" in err and "default" in err
