@@ -16,14 +16,14 @@ ROOT = Path(__file__).resolve().parents[1]
 REAL = ROOT / "data" / "real" / "cao2008_glass_plain_115x230"
 
 
-def test_woven_library_swaps_friction_and_locking_and_keeps_the_candidate_count():
+def test_woven_library_swaps_friction_and_locking_and_adds_no_candidate():
     rec = read_recording(REAL)
     default, _, _ = candidate_effects([rec], {}, physics="default")
     woven, _, skipped = candidate_effects([rec], {}, physics="woven")
-    assert len(default) == len(woven)                       # same multiple-comparison load on the threshold
+    assert len(woven) <= len(default)                       # no larger multiple-comparison load on the threshold
     names = {e.name for e in woven}
     assert {"crossing_friction", "shear_locking"} <= names
-    assert not names & {"pivot_friction", "shear_nonlinearity"}
+    assert not names & {"pivot_friction", "pivot_plasticity", "shear_nonlinearity"}
     assert any(s["name"] == "pivot_viscosity" for s in skipped)     # no t_s in the real curve
     with pytest.raises(InputError, match="woven"):
         candidate_effects([rec], {}, physics="fabric")
@@ -62,3 +62,22 @@ def test_cli_names_the_physics_libraries(capsys, tmp_path):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert "woven" in err and "default" in err
+
+
+def test_locking_composes_with_crossing_friction_not_with_plasticity():
+    from panto_mj.model.effects import CrossingFriction, PivotPlasticity, ShearLocking
+    from panto_mj.model.effects.compose import compatible, compose
+    from panto_mj.model.laws import Jam
+    from panto_mj.model.params import ModelSpec
+    effs = compose([CrossingFriction(), ShearLocking()])
+    assert [e.name for e in effs] == ["shear_locking", "crossing_friction"]          # law first, then parallel
+    m = ModelSpec(rec_lattice(), effects=effs).build({"a": 6.5, "b": 2.0, "s": 2.2, "tau_c": 0.1, "psi_c": 0.01,
+                                                      "psi_jam": 0.9})
+    assert isinstance([f for f in m.families if f.kind == "s"][0].law, Jam) and m.families[-1].kind == "f"
+    assert not compatible([PivotPlasticity(), ShearLocking()])
+    with pytest.raises(InputError, match="cannot act together"):
+        compose([ShearLocking(), PivotPlasticity()])
+
+
+def rec_lattice():
+    return read_recording(REAL).lattice

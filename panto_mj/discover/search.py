@@ -32,13 +32,14 @@ __all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fi
 #: The candidate effects a diagnosis screens, by the physics of the specimen.  ``default``: the
 #: pantographic sheet (the library the selection threshold was calibrated on).  ``woven``: a woven
 #: fabric in bias extension (yarns turning about their crossings): crossing friction with its stick
-#: range instead of pivot friction, shear locking at a jam angle instead of the quartic shear law; the
-#: same number of candidates, so the multiple-comparison load on the threshold is the same.
+#: range in place of pivot friction and pivot plasticity (on loading it contains both: a fixed stick
+#: range is pivot friction, a vanishing pivot spring beside it is plasticity; and unlike plasticity
+#: it composes with a locking law), shear locking at a jam angle in place of the quartic shear law.
+#: Six candidates against seven: the multiple-comparison load on the threshold is no larger.
 LIBRARIES = {
     "default": (PivotViscosity, PivotFriction, PivotPlasticity, PivotCompliance, GripCompliance,
                 AxialNonlinearity, ShearNonlinearity),
-    "woven": (PivotViscosity, CrossingFriction, PivotPlasticity, PivotCompliance, GripCompliance,
-              AxialNonlinearity, ShearLocking),
+    "woven": (PivotViscosity, CrossingFriction, PivotCompliance, GripCompliance, AxialNonlinearity, ShearLocking),
 }
 
 

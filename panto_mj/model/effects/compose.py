@@ -17,12 +17,14 @@ from .base import Effect
 
 __all__ = ["Tagged", "compose", "compatible", "ORDER"]
 
-ORDER = ("local_defect", "axial_nonlinearity", "shear_nonlinearity", "pivot_plasticity", "pivot_friction",
-         "pivot_viscosity", "grip_compliance", "pivot_compliance")
+ORDER = ("local_defect", "axial_nonlinearity", "shear_nonlinearity", "shear_locking", "pivot_plasticity",
+         "pivot_friction", "crossing_friction", "pivot_viscosity", "grip_compliance", "pivot_compliance")
 
-# pairs that cannot act together: plasticity replaces the pivot spring's law, the locking law sets it
-# pivots and fibers breaking are two accounts of the same drops: one rupture per model
-INCOMPATIBLE = {frozenset(("pivot_plasticity", "shear_nonlinearity")), frozenset(("pivot_rupture", "fiber_rupture"))}
+# pairs that cannot act together: plasticity replaces the pivot spring's law, the locking laws set it
+# (and two locking laws are two accounts of one law); pivots and fibers breaking are two accounts of the
+# same drops: one rupture per model
+INCOMPATIBLE = {frozenset(("pivot_plasticity", "shear_nonlinearity")), frozenset(("pivot_rupture", "fiber_rupture")),
+                frozenset(("pivot_plasticity", "shear_locking")), frozenset(("shear_nonlinearity", "shear_locking"))}
 
 
 class Tagged(Effect):
