@@ -34,7 +34,7 @@ from ..identify.starts import grid_starts, search as grid_search
 from ..model.estimates import eq16
 from .compound import adequate, forward_backward
 from .locate import estimate_sigma, locate
-from .report import FORMAT, alternatives, effect_entry, explain, fit_block, removed_fraction
+from .report import FORMAT, alternatives, degeneracy, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
 from .rupture_report import attach_rupture
 from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
@@ -108,6 +108,7 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
         top += [c for c in ok if c["names"][0] == "local_defect" and
                 (c["effects"][0].pivot is not None) == (kind == "pivot")][:2]
     refit = []
+    degenerate = degeneracy(base) is not None
     for c in top:
         e, res = c["effects"][0], c["res"]
         own = {p.name: res.params[p.name] for p in e.params}
@@ -115,6 +116,10 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
         if e.name != "local_defect":
             alt = c.get("alt_params") or {**start, **{p.name: p.start for p in e.params}}
             st.append({k: v for k, v in alt.items() if k in ("a", "b", "s") or k in own})
+            if degenerate:
+                # a base fit at bounds is no point to start from: also let the fit stage a, b, s itself
+                # (Eq. 16, Y-scaling) from the effect's own starting values
+                st.append({p.name: p.start for p in e.params})
         refit.append(Task(c["label"], [e], recs, st))
     say(f"refitting {len(refit)} leading candidates with every parameter free: "
         + ", ".join(t.label for t in refit))
