@@ -81,3 +81,18 @@ def test_locking_composes_with_crossing_friction_not_with_plasticity():
 
 def rec_lattice():
     return read_recording(REAL).lattice
+
+
+@pytest.mark.slow
+def test_the_real_curve_with_woven_physics_names_crossing_friction_first():
+    """data/real/ with --physics woven: degenerate base fit said so; rate-independent crossing friction named
+    first; the improved fit at χ²/n ≤ 5 (measured 4.84, 15 min on 2 loaded cores)."""
+    from panto_mj.discover.diagnose import diagnose
+    r = diagnose([read_recording(REAL)], jobs=2, physics="woven").report
+    assert r["selection"]["physics"] == "woven"
+    assert r["base_fit"]["status"] == "degenerate" and "has no proper fit" in r["explanation"]
+    assert r["verdict"] in ("partial", "explained")
+    e = r["effects"][0]
+    assert e["name"] == "crossing_friction"
+    assert 0.05 < e["parameters"]["tau_c"] < 1.0 and 1e-3 < e["parameters"]["psi_c"] < 0.05   # N·mm, rad
+    assert r["improved_fit"]["chi2_dof_per_channel"]["R_N"] <= 5.0
