@@ -124,7 +124,7 @@ def test_diagnosis_is_the_same_on_one_and_two_workers():
 
     def untimed(x):
         if isinstance(x, dict):
-            return {k: untimed(v) for k, v in x.items() if not k.endswith("seconds")}
+            return {k: untimed(v) for k, v in x.items() if not str(k).endswith("seconds")}
         return [untimed(v) for v in x] if isinstance(x, list) else x
     one, two = diagnose([rec], jobs=1).report, diagnose([rec], jobs=2).report
     assert untimed(one) == untimed(two)
