@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 from panto_mj.model import build_model  # noqa: E402
 from panto_mj.model.lattice import Lattice, paper_specimen  # noqa: E402
 from panto_mj.model.rupture import FiberRupture, PivotRupture, with_rupture  # noqa: E402
-from panto_mj.solve.rupture_path import RuptureOptions, solve_rupture_path  # noqa: E402
+from panto_mj.solve.rupture.path import RuptureOptions, solve_rupture_path  # noqa: E402
 
 
 def specimen():

@@ -1,4 +1,4 @@
-"""Calibration of the force-drop rule (panto_mj.discover.drops) on the shipped concealed recordings.
+"""Calibration of the force-drop rule (panto_mj.discover.rupture.drops) on the shipped concealed recordings.
 
     python benchmarks/rupture_drops.py
 
@@ -20,7 +20,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from panto_mj.discover.drops import K_DROP, detect_drops, drop_statistics  # noqa: E402
+from panto_mj.discover.rupture.drops import K_DROP, detect_drops, drop_statistics  # noqa: E402
 from panto_mj.discover.locate import estimate_sigma  # noqa: E402
 from panto_mj.io.recording import read_recording  # noqa: E402
 

@@ -5,18 +5,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from panto_mj.discover.drops import K_DROP, detect_drops, drop_statistics
+from panto_mj.discover.rupture.drops import K_DROP, detect_drops, drop_statistics
 from panto_mj.discover.locate import estimate_sigma
 from panto_mj.discover.rupture import estimate_rupture, rupture_candidates
-from panto_mj.discover.rupture_effect import NEVER, FoundRupture
-from panto_mj.identify.rupture_forward import RuptureForward
+from panto_mj.discover.rupture.effect import NEVER, FoundRupture
+from panto_mj.identify.rupture.forward import RuptureForward
 from panto_mj.identify.synthetic import synthetic_recording
 from panto_mj.io.recording import make_recording, read_recording
 from panto_mj.model.effects.compose import compatible
 from panto_mj.model.lattice import paper_specimen
 from panto_mj.model.params import ModelSpec
 from panto_mj.model.rupture import FiberRupture, bound_criteria
-from panto_mj.solve.rupture_path import RuptureOptions, solve_rupture_path
+from panto_mj.solve.rupture.path import RuptureOptions, solve_rupture_path
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = {"a": 6.5, "b": 2.0, "s": 2.2}

@@ -1,4 +1,4 @@
-"""The reference path through rupture (panto_mj.solve.rupture_path): closed-form breaks, location rate,
+"""The reference path through rupture (panto_mj.solve.rupture.path): closed-form breaks, location rate,
 energy balance, loose fragments, bad options."""
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from panto_mj.model import build_model
 from panto_mj.model.lattice import Lattice, paper_specimen
 from panto_mj.model.rupture import (FiberRupture, PivotRupture, RuptureError, break_elements, free_fragments,
                                     with_rupture)
-from panto_mj.solve.rupture_events import events_path, write_events_csv, write_events_json
-from panto_mj.solve.rupture_path import RuptureOptions, solve_rupture_path
+from panto_mj.solve.rupture.events import events_path, write_events_csv, write_events_json
+from panto_mj.solve.rupture.path import RuptureOptions, solve_rupture_path
 
 # the smallest sheet: nx = 2, ny = 1, one link per segment.  Two straight fibers cross at the one pivot
 # (main node 3); by the point and mirror symmetries the pivot sits at the centre, each fiber stays

@@ -12,7 +12,7 @@ from panto_mj.cli.main import main
 from panto_mj.model.assembly import build_model
 from panto_mj.model.lattice import Lattice
 from panto_mj.model.rupture import FiberRupture, PivotRupture, with_rupture
-from panto_mj.solve.rupture_path import solve_rupture_path
+from panto_mj.solve.rupture.path import solve_rupture_path
 from panto_mj.viz.render import RenderError, Style
 from panto_mj.viz.rupture_history import history_from_rupture, rupture_histories
 from panto_mj.viz.scene import LatticeRenderer, _bounds

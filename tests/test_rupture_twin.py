@@ -9,7 +9,7 @@ from panto_mj.cli.main import main
 from panto_mj.model import build_model
 from panto_mj.model.lattice import Lattice, paper_specimen
 from panto_mj.model.rupture import FiberRupture, PivotRupture, RuptureError, break_elements, with_rupture
-from panto_mj.solve.rupture_path import solve_rupture_path
+from panto_mj.solve.rupture.path import solve_rupture_path
 from panto_mj.twin.results import SimOptions
 from panto_mj.twin.rupture import _Run, simulate_rupture
 

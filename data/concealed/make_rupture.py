@@ -101,7 +101,7 @@ def _events(ev_list, lat):
 
 def _truth(crit, effects, theta, lat, u):
     """(R, main-node xy, events) at the samples."""
-    from panto_mj.identify.rupture_forward import RuptureForward
+    from panto_mj.identify.rupture.forward import RuptureForward
     from panto_mj.solve.prediction import Prediction
     spec = ModelSpec(lat, u_max=float(np.max(u)), effects=compose(effects) + ([crit] if crit else []))
     th = {**theta, **({crit.pname: crit.threshold} if crit else {})}

@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 from ..model.rupture import with_rupture
-from ..solve.rupture_events import events_path, write_events_csv, write_events_json
-from ..solve.rupture_path import RuptureOptions, solve_rupture_path
+from ..solve.rupture.events import events_path, write_events_csv, write_events_json
+from ..solve.rupture.path import RuptureOptions, solve_rupture_path
 from ._common import UserError, print_table
 
 

@@ -36,7 +36,7 @@ from .compound import adequate, forward_backward
 from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
-from .rupture_report import attach_rupture
+from .rupture import attach_rupture
 from .search import CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 

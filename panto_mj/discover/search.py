@@ -23,7 +23,7 @@ from ..model.effects import (AxialNonlinearity, GripCompliance, PivotCompliance,
 from ..model.effects.compose import compose
 from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
-from .rupture_effect import is_rupture
+from .rupture.effect import is_rupture
 
 __all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned"]
 

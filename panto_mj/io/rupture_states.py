@@ -18,7 +18,7 @@ has a point of its own), at every row of the curve:
 =================  ==============================================================
 
 Which elements are broken at which row is in the events JSON beside it
-(:mod:`panto_mj.solve.rupture_events`).
+(:mod:`panto_mj.solve.rupture.events`).
 """
 from __future__ import annotations
 

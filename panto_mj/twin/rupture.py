@@ -15,7 +15,7 @@ The criteria are evaluated on the twin's own geometry: every link's two end
 points are read from the bodies (or grip sites) of *its* tree, which after
 a pivot break are the fiber layer's own point, and fed to the same
 :class:`~panto_mj.model.rupture.BoundCriterion` as the reference.  Events
-are located like the reference's (:mod:`panto_mj.solve.rupture_locate`:
+are located like the reference's (:mod:`panto_mj.solve.rupture.locate`:
 the bracket in u shrunk to ``tol_mm``, then a secant step), the sheet is settled at the same u after each break (the
 drop: heavily damped stepping, as every point), and cascades break the most
 exceeded element first.  Settling after a drop may need many steps:
@@ -33,9 +33,9 @@ import numpy as np
 from ..model.rupture import RuptureError, bound_criteria, break_elements, carries_load, extend_positions
 from ..model.rupture.criteria import axial_family
 from ..solve.reference import write_curve_csv
-from ..solve.rupture_cascade import cascade
-from ..solve.rupture_events import RuptureEvent, describe
-from ..solve.rupture_locate import Probe, secant_point, shrink, worst
+from ..solve.rupture.cascade import cascade
+from ..solve.rupture.events import RuptureEvent, describe
+from ..solve.rupture.locate import Probe, secant_point, shrink, worst
 from .options import dof_stiffness
 from .quasistatic import Simulator
 from .read import _body_points
@@ -89,7 +89,7 @@ class _BreakingSimulator(Simulator):
 @dataclass
 class RuptureSimResult:
     """A MuJoCo run through rupture: rows u_mm, R (N), energies (N·mm) and tags ('step', 'before',
-    'after'), the events (:class:`~panto_mj.solve.rupture_events.RuptureEvent`), status, steps, wall time."""
+    'after'), the events (:class:`~panto_mj.solve.rupture.events.RuptureEvent`), status, steps, wall time."""
 
     u_mm: np.ndarray
     R: np.ndarray

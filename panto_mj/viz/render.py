@@ -44,7 +44,7 @@ FORMATS = ("gif", "mp4", "png")
 def _through_rupture(source) -> bool:
     """A run through rupture of either solver (RupturePath, or the twin's RuptureSimResult, which is not
     imported here: it would import mujoco before :mod:`.gl` has checked MUJOCO_GL)."""
-    from ..solve.rupture_path import RupturePath
+    from ..solve.rupture.path import RupturePath
     return isinstance(source, RupturePath) or (
         type(source).__name__ == "RuptureSimResult" and all(hasattr(source, k) for k in ("events", "tags", "model", "X")))
 
@@ -58,7 +58,7 @@ def render_history(source, outdir, frames: int = 50, lambdas=DEFAULT_LAMBDAS, si
     ----------
     source : PathResult | RupturePath | SimResult | Recording | History | path
         See :func:`load_history` (a path is ``model.xml`` or a recording); a
-        :class:`~panto_mj.solve.rupture_path.RupturePath` goes through
+        :class:`~panto_mj.solve.rupture.path.RupturePath` goes through
         :func:`~panto_mj.viz.rupture_history.rupture_histories` (broken elements drawn,
         frames before and after every event, the montage one panel per event), and so does
         the MuJoCo run's :class:`~panto_mj.twin.rupture.RuptureSimResult`; a pair

@@ -1,6 +1,6 @@
 """The states of a path through rupture to draw: every event, before and after its force drop.
 
-:func:`history_from_rupture` turns a :class:`~panto_mj.solve.rupture_path.RupturePath`
+:func:`history_from_rupture` turns a :class:`~panto_mj.solve.rupture.path.RupturePath`
 into a :class:`~panto_mj.viz.history.History` that knows, at every row, which
 links and pivots are broken: links are joined to the points of the final
 (split) model, so a broken pivot's two fiber layers part in the picture, and

@@ -5,7 +5,7 @@ or torque, :class:`FiberRupture` by axial strain or force), ``thresholds``
 (uniform, per element, Weibull with a seed), ``breaks`` (applying a break:
 stiffnesses zeroed, pivot nodes split into one point per fiber layer) and
 ``anchor`` (regularising springs for loose fragments).  The event-driven path
-is :mod:`panto_mj.solve.rupture_path`.
+is :mod:`panto_mj.solve.rupture.path`.
 """
 from .anchor import Anchor, anchor_free_fragments, carries_load, free_fragments
 from .breaks import break_elements, extend_positions, split_points

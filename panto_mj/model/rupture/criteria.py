@@ -14,7 +14,7 @@
 Both are effects (:class:`~panto_mj.model.effects.base.Effect`): ``apply``
 binds the thresholds to the model's elements and records the bound
 criterion in ``model.meta['rupture']``; the event-driven path solver
-(:mod:`panto_mj.solve.rupture_path`) reads it.  Elements are numbered as the
+(:mod:`panto_mj.solve.rupture.path`) reads it.  Elements are numbered as the
 lattice numbers them: pivots in the order of ``lattice.pivots`` (main nodes
 in the shared numbering), links in the order of ``lattice.links``.
 """

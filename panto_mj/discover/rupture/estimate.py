@@ -5,7 +5,7 @@ threshold moves past it), so it is never handed to a finite-difference
 least-squares Jacobian.  Instead, for each target (pivots on |ψ|, rad;
 links on axial strain, –):
 
-1. **Drops.**  :func:`panto_mj.discover.drops.detect_drops` (no drop: both
+1. **Drops.**  :func:`panto_mj.discover.rupture.drops.detect_drops` (no drop: both
    candidates are skipped with that reason; nothing else changes).
 2. **Intact fit** of a, b, s on the samples before the first drop.
 3. **Drop by drop** (greedy, in order): the model as broken so far is
@@ -44,7 +44,7 @@ links on axial strain, –):
    data cannot tell them apart, and the report says so.
 5. **Whole curve.**  a, b, s are refitted on every sample with the
    thresholds held, through the rupture path
-   (:class:`panto_mj.identify.rupture_forward.RuptureForward`), so the fit
+   (:class:`panto_mj.identify.rupture.forward.RuptureForward`), so the fit
    follows the sawtooth; its evidence D against the base fit is that of
    every other candidate, with one parameter per broken element.  Steps 3–5
    run twice (``PASSES``): the second time from the whole-curve a, b, s, which
@@ -58,19 +58,19 @@ import warnings
 import numpy as np
 from scipy.linalg import LinAlgWarning
 
-from ..identify.fit import SOLVE_ERRORS, fit
-from ..identify.forward import Forward, ForwardError
-from ..identify.starts import grid_starts, search as grid_search
-from ..identify.rupture_forward import OPTS, RuptureForward, broken_at, state_at
-from ..model.params import ModelSpec
-from ..model.rupture import anchor_free_fragments, break_elements, extend_positions
-from ..model.rupture.criteria import BoundCriterion
-from ..solve.relax import equilibrium
-from ..solve.rupture_path import RuptureOptions, solve_rupture_path
-from ..solve.solvers import Status
+from ...identify.fit import SOLVE_ERRORS, fit
+from ...identify.forward import Forward, ForwardError
+from ...identify.starts import grid_starts, search as grid_search
+from ...identify.rupture.forward import OPTS, RuptureForward, broken_at, state_at
+from ...model.params import ModelSpec
+from ...model.rupture import anchor_free_fragments, break_elements, extend_positions
+from ...model.rupture.criteria import BoundCriterion
+from ...solve.relax import equilibrium
+from ...solve.rupture.path import RuptureOptions, solve_rupture_path
+from ...solve.solvers import Status
 from .drops import K_DROP, detect_drops
-from .selection import D_CRIT, evidence
-from .rupture_effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
+from ..selection import D_CRIT, evidence
+from .effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
 
 __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
            "WINDOW", "TARGETS", "RUPTURE_NFEV"]
@@ -158,7 +158,7 @@ class _Greedy:
         self.se_rel = 0.0
 
     def model(self, theta=None):
-        from ..model.effects.compose import compose
+        from ...model.effects.compose import compose
         eff = FoundRupture(self.target, self.criterion, self.elements, self.values)
         comp = compose(self.others + [eff])
         spec = ModelSpec(self.lat, u_max=self.u_max, effects=comp)
@@ -311,7 +311,7 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
         crit, other = criterion, crit
     drops = detect_drops(rec, rec.sigma["R_N"])
     if not drops:
-        raise ValueError("the recording shows no force drop (see panto_mj.discover.drops): nothing broke")
+        raise ValueError("the recording shows no force drop (see panto_mj.discover.rupture.drops): nothing broke")
     pre = _truncate(rec, drops[0].before + 1)
     if np.isfinite(pre.R_N).sum() < 10:
         raise ValueError(f"only {np.isfinite(pre.R_N).sum()} force samples before the first drop "
@@ -362,8 +362,8 @@ def _intact_with(pre, others, start, fixed, max_nfev):
 
     A local defect is placed there too: every place of its kind (pivot or segment) is fitted briefly
     and the best kept, since the screening that proposed it saw the drops, not the intact sheet."""
-    from ..model.effects import LocalDefect, all_locations
-    from ..model.effects.compose import compose
+    from ...model.effects import LocalDefect, all_locations
+    from ...model.effects.compose import compose
     lat = pre.lattice
     umax = float(np.max(np.abs(pre.u_mm)))
 
@@ -394,7 +394,7 @@ def _intact_with(pre, others, start, fixed, max_nfev):
 def _fit_through(recs, effects, start, max_nfev, fixed=None):
     """Fit of every free parameter but the thresholds through the rupture path; thresholds added to
     ``names`` (they count in the evidence penalty) with their standard errors from the estimation."""
-    from ..model.effects.compose import compose
+    from ...model.effects.compose import compose
     comp = compose(effects)
     thr = fixed_thresholds(comp)
     umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)

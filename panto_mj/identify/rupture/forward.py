@@ -1,7 +1,7 @@
 """The forward model of a recording through rupture: the event-driven reference path mapped onto the samples.
 
 A model with rupture criteria bound (:mod:`panto_mj.model.rupture`; its other
-effects elastic) is followed by :func:`panto_mj.solve.rupture_path.solve_rupture_path`
+effects elastic) is followed by :func:`panto_mj.solve.rupture.path.solve_rupture_path`
 along the **envelope** of the protocol — the running maximum of u, since
 elements break only while the grip pulls further than it has been — on a
 grid of at most ``max_points`` increments (plus the before/after rows of
@@ -24,12 +24,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.rupture import anchor_free_fragments, bound_criteria, break_elements
-from ..solve.prediction import Prediction
-from ..solve.relax import equilibrium
-from ..solve.rupture_path import RuptureOptions, solve_rupture_path
-from ..solve.solvers import NewtonOptions, Status
-from .forward import Forward, ForwardError
+from ...model.rupture import anchor_free_fragments, bound_criteria, break_elements
+from ...solve.prediction import Prediction
+from ...solve.relax import equilibrium
+from ...solve.rupture.path import RuptureOptions, solve_rupture_path
+from ...solve.solvers import NewtonOptions, Status
+from ..forward import Forward, ForwardError
 
 __all__ = ["RuptureForward", "envelope", "on_path", "state_at", "broken_at", "OPTS"]
 

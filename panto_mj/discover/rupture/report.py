@@ -9,7 +9,7 @@ the same drop).  See :mod:`panto_mj.discover.rupture` for how they are found.
 """
 from __future__ import annotations
 
-from .rupture_effect import FoundRupture
+from .effect import FoundRupture
 
 __all__ = ["rupture_report", "attach_rupture"]
 

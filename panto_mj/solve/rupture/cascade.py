@@ -1,6 +1,6 @@
 """One rupture event at a fixed grip travel: the cascade of breaks, shared by both solvers.
 
-Shared by the reference path (:mod:`panto_mj.solve.rupture_path`) and the
+Shared by the reference path (:mod:`panto_mj.solve.rupture.path`) and the
 MuJoCo run (:mod:`panto_mj.twin.rupture`); each passes its own ways to read
 the criterion ratios and positions of its current state and to break one
 element and settle again at the same u.
@@ -13,7 +13,7 @@ event, its elements in break order, at most ``max_cascade`` of them.
 """
 from __future__ import annotations
 
-from .rupture_locate import worst
+from .locate import worst
 
 __all__ = ["cascade"]
 

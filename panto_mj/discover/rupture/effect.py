@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.effects.base import Effect
-from ..model.params import ParamSpec
-from ..model.rupture import FiberRupture, PivotRupture
-from ..model.rupture.criteria import FIBER_CRITERIA, PIVOT_CRITERIA
+from ...model.effects.base import Effect
+from ...model.params import ParamSpec
+from ...model.rupture import FiberRupture, PivotRupture
+from ...model.rupture.criteria import FIBER_CRITERIA, PIVOT_CRITERIA
 
 __all__ = ["FoundRupture", "RUPTURE_NAMES", "fixed_thresholds", "is_rupture", "NEVER"]
 

@@ -8,7 +8,7 @@ ratio reaches 1 inside an increment [λ_a, λ_b]:
 
 1. **locate** — the bracket in u is shrunk to width ≤ ``tol_mm`` (secant
    estimates of the crossing, probed at ±tol/2, with bisection as the
-   safeguard: :mod:`panto_mj.solve.rupture_locate`; each trial solved from
+   safeguard: :mod:`panto_mj.solve.rupture.locate`; each trial solved from
    the lower end), then one secant step on the margin ratio − 1 of the
    element that crossed, inside the last bracket.  The located u has error
    O(tol²) for a smooth criterion (bisection alone would give O(tol));
@@ -20,7 +20,7 @@ ratio reaches 1 inside an increment [λ_a, λ_b]:
 3. **cascade** — while some intact element's ratio is ≥ 1 in the new state,
    the one with the largest ratio breaks and the state is re-solved, all at
    the same u: one event, its elements in break order
-   (:func:`~panto_mj.solve.rupture_cascade.cascade`, shared with the MuJoCo run);
+   (:func:`~panto_mj.solve.rupture.cascade.cascade`, shared with the MuJoCo run);
 4. go on to λ_b and beyond.
 
 Loose fragments: after each break, the points of every piece with no
@@ -32,7 +32,7 @@ shifted tangent of :func:`~panto_mj.solve.relax.descend`.
 The result is a :class:`RupturePath`: a PathResult whose rows are the
 increments plus, for each event, the state before and after the drop at
 the same u (the sawtooth), positions on the final (split) model's points,
-and the list of :class:`~panto_mj.solve.rupture_events.RuptureEvent`.
+and the list of :class:`~panto_mj.solve.rupture.events.RuptureEvent`.
 """
 from __future__ import annotations
 
@@ -40,14 +40,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..model.rupture import (RuptureError, anchor_free_fragments, bound_criteria, break_elements, carries_load,
+from ...model.rupture import (RuptureError, anchor_free_fragments, bound_criteria, break_elements, carries_load,
                              extend_positions)
-from .reference import PathResult
-from .relax import descend, equilibrium
-from .rupture_cascade import cascade
-from .rupture_events import RuptureEvent
-from .rupture_locate import Probe, secant_point, shrink, worst
-from .solvers import LinearSolver, NewtonOptions, Status
+from ..reference import PathResult
+from ..relax import descend, equilibrium
+from .cascade import cascade
+from .events import RuptureEvent
+from .locate import Probe, secant_point, shrink, worst
+from ..solvers import LinearSolver, NewtonOptions, Status
 
 __all__ = ["RuptureOptions", "RupturePath", "solve_rupture_path"]
 
@@ -210,7 +210,7 @@ class _Run:
         self.events.append(RuptureEvent(len(self.events) + 1, float(lam), float(lam * self.M.u_max), ev0.R, ev1.R,
                                         elements, E0, E1, E0 - E1, width, row_before, len(self.rows) - 1))
         if self.progress:
-            from .rupture_events import describe
+            from .events import describe
             self.progress(describe(self.events[-1]))
         return lam, q
 

@@ -1,6 +1,6 @@
 """Locating a break inside an increment: a bracket in u shrunk to the tolerance, then one secant step.
 
-Shared by the reference path (:mod:`panto_mj.solve.rupture_path`) and the
+Shared by the reference path (:mod:`panto_mj.solve.rupture.path`) and the
 MuJoCo run (:mod:`panto_mj.twin.rupture`).  The bracket [u_lo, u_hi] holds
 the crossing: at u_lo every intact element's criterion ratio is < 1, at u_hi
 some ratio is ≥ 1.  Each round estimates the crossing u_s by the secant of
