@@ -2,6 +2,10 @@
 
     python data/concealed/make_rupture.py [OUTDIR] [--key KEYFILE]
 
+Only the issue-21 set rec_43–45, from the repository root: ``python -c "import sys;
+sys.path.insert(0, 'data/concealed'); import make_rupture as m; m.make_all('data/concealed',
+'tests/concealed_key.json', sets=(2,))"``.
+
 Extends data/concealed/ with bias-extension tests of sheets that break:
 pivot rupture on |ψ| and on torque, fiber rupture on axial strain and on
 force, thresholds drawn from a Weibull law (each sheet breaks at its weakest
@@ -92,6 +96,22 @@ CASES = [
     (None, [], {}, "paper", coarse_cycles(), False, True),
 ]
 
+# issue 21 (rec_43 …): the cases rupture campaigns are made of.  The specimen with tracked nodes whose two
+# central pivots break together (one event, a two-pivot cascade at u = 8.15 mm that separates the sheet);
+# a 12×2 sheet with Weibull-scattered |ψ| thresholds breaking in five events (pivots 21, 18, then 12 and 11
+# together, 17, 19 between u = 18 and 25 mm; the sheet still carries load at 26 mm), once force only and
+# once with tracked nodes (same sheet, own noise).
+FIRST_2 = 43
+CASES_2 = [
+    (PivotRupture("angle", 0.30, distribution="weibull", modulus=12.0, seed=3), [], {}, "paper", mono(200, 13.0),
+     True, True),
+    (PivotRupture("angle", 0.34, distribution="weibull", modulus=10.0, seed=42), [], {}, "12x2",
+     mono(220, 26.0), False, True),
+    (PivotRupture("angle", 0.34, distribution="weibull", modulus=10.0, seed=42), [], {}, "12x2",
+     mono(220, 26.0), True, True),
+]
+SETS = {1: (CASES, FIRST, 3607), 2: (CASES_2, FIRST_2, 3608)}
+
 
 def _events(ev_list, lat):
     return [{"u_mm": round(float(ev.u_mm), 6), "elements": [
@@ -131,14 +151,25 @@ def _truth(crit, effects, theta, lat, u):
     return pred, _events(f.last_path.events, lat)
 
 
-def make_all(outdir, key_path=None, seed=3607):
+def make_all(outdir, key_path=None, sets=(1, 2)):
+    """Every set of rupture recordings (``sets``: 1 = rec_36–42, 2 = rec_43–45; each set its own seed and
+    order, so a set is the same whether or not the others are made)."""
+    key = {}
+    for k in sets:
+        cases, first, seed = SETS[k]
+        key.update(make_set(outdir, cases, first, seed))
+    merge_key(key_path, key)
+    return key
+
+
+def make_set(outdir, cases, first_no, seed):
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
-    order = rng.permutation(len(CASES))
+    order = rng.permutation(len(cases))
     key = {}
     for slot, ci in enumerate(order):
-        crit, effects, theta, latname, u, with_xy, with_sigma = CASES[ci]
+        crit, effects, theta, latname, u, with_xy, with_sigma = cases[ci]
         lat = LAT[latname]()
         pred, events = _truth(crit, effects, {**BASE, **theta}, lat, u)
         loaded = np.flatnonzero(np.abs(pred.R) > 1e-6)
@@ -155,7 +186,7 @@ def make_all(outdir, key_path=None, seed=3607):
         R[r.random(len(u)) < 0.01] = np.nan
         R = np.round(R, 6)
         sigma = ({"R_N": 0.002, "xy_mm": 0.05} if with_xy else {"R_N": 0.002}) if with_sigma else None
-        name = f"rec_{FIRST + slot:02d}"
+        name = f"rec_{first_no + slot:02d}"
         rec = make_recording(lat, np.round(u, 6), R, xy=xy, sigma=sigma, description="bias-extension test")
         write_recording(rec, outdir / name)
         names = [e.name for e in effects] + ([crit.name] if crit else [])
@@ -178,7 +209,6 @@ def make_all(outdir, key_path=None, seed=3607):
                          "modulus": crit.modulus, "seed": crit.seed,
                          "truth_solver": "mujoco" if np.all(np.diff(u) > 0) else "reference"}}
         print(f"  {name}: {names or 'none'} on {latname}, {len(events)} events", file=sys.stderr, flush=True)
-    merge_key(key_path, key)
     return key
 
 
