@@ -193,3 +193,115 @@ def test_rupture_with_a_weak_pivot_places_the_pivot_on_the_intact_samples():
     assert joint.params["defect_factor"] == pytest.approx(0.2, abs=0.03)
     assert evidence(res, joint)["D"] < -100
     assert joint.chi2 / joint.dof < 1.3
+
+
+# ---- issue 21: cascades, breaks that pay for themselves, the element per drop from every channel ----
+
+def _sheet(lat, effect, u, xy=True, seed=1):
+    """A noisy recording of a sheet that breaks, made by the reference path at every sample (not the fit's
+    40-point grid), cut three samples after the sheet separates; (recording, exact path)."""
+    spec = ModelSpec(lat, u_max=float(np.max(u)), effects=[effect])
+    f = RuptureForward(make_recording(lat, u, np.zeros_like(u)), spec, max_points=10 ** 6, tol_mm=1e-6)
+    pred = f.predict({**BASE, effect.pname: effect.threshold})
+    loaded = np.flatnonzero(np.abs(pred.R) > 1e-6)
+    n = min(len(u), loaded[-1] + 4)
+    r = np.random.default_rng(seed)
+    R = pred.R[:n] + 0.002 * r.standard_normal(n)
+    pos = pred.xy[:n] + 0.05 * r.standard_normal(pred.xy[:n].shape) if xy else None
+    sig = {"R_N": 0.002, **({"xy_mm": 0.05} if xy else {})}
+    return make_recording(lat, u[:n], R, xy=pos, sigma=sig), f.last_path
+
+
+def _nodes(drop):
+    return [x["element"]["node"] for x in drop["elements"]]
+
+
+def test_counts_and_cascade_bounds_in_the_report():
+    from panto_mj.discover.rupture.estimate import counts
+    from panto_mj.discover.rupture.report import rupture_report
+    lat = paper_specimen()
+    el = lambda i: {"kind": "pivot", "index": i, "node": int(lat.pivots[i]) + 1, "nodes": [], "segment": None}
+    eq = {"criterion": "torque", "threshold": 0.5, "bracket": [0.4, 0.6]}
+    drops = [{"drop": 1, "u_after_mm": 8.2, "size_N": 0.2, "element": el(4), "threshold": 0.25, "stderr": 0.01,
+              "equivalent": eq, "cascade": True, "equally_plausible": [el(4), el(5)],
+              "elements": [{"element": el(4), "bound": "bracket", "threshold": 0.25},
+                           {"element": el(5), "bound": "upper", "threshold": 0.3, "upper_bound": 0.3}]},
+             {"drop": 2, "u_after_mm": 9.0, "size_N": 0.05, "element": None, "elements": [],
+              "equally_plausible": []}]
+    c = counts(drops)
+    assert c == {"n_drops": 2, "n_events": 1, "n_elements": 2, "n_cascades": 1}
+    eff = FoundRupture("pivot", "angle", [4, 5], [0.25, 0.28], {"drops": drops, "criterion": "angle",
+                                                                "positions": True})
+    rep = rupture_report({}, eff)
+    assert (rep["n_drops"], rep["n_events"], rep["n_elements"], rep["unexplained_drops"]) == (2, 1, 2, [2])
+    assert "upper bound" in rep["bound_note"] and "not the order" in rep["ambiguity_note"]
+
+
+@pytest.mark.slow
+def test_two_pivot_cascade_is_one_event_with_an_upper_bound_and_the_model_reproduces_it():
+    from panto_mj.discover.report import chi2_dof_per_channel
+    from panto_mj.model.rupture import PivotRupture
+    truth = PivotRupture("angle", 0.30, distribution="weibull", modulus=12.0, seed=3)   # pivots 7, 8 at 8.15 mm
+    rec, path = _sheet(paper_specimen(), truth, np.linspace(0, 13, 160), xy=True, seed=21)
+    assert len(path.events) == 1 and len(path.events[0].elements) == 2
+    out = estimate_rupture(rec, "pivot")
+    info = out["effect"].info
+    assert (info["n_drops"], info["n_events"], info["n_elements"], info["n_cascades"]) == (1, 1, 2, 1)
+    d = info["drops"][0]
+    true = {e["node"]: e["threshold"] for e in path.events[0].elements}
+    assert set(_nodes(d)) == set(true)                                # the set of the cascade
+    first, second = d["elements"]
+    t_first = path.events[0].elements[0]["threshold"]
+    assert abs(first["threshold"] - t_first) <= 3 * first["stderr"]
+    assert second["bound"] == "upper" and second["upper_bound"] == second["threshold"]
+    # the truth of the later element is below its bound (the bound is tight: within 10 %)
+    t_second = true[second["element"]["node"]] if first["element"]["node"] == path.events[0].elements[0]["node"] \
+        else max(true.values())
+    assert t_second <= second["upper_bound"] + 2 * second["stderr"]
+    assert second["upper_bound"] < 1.1 * t_second
+    assert d["rejected_next"] is not None and d["rejected_next"]["evidence_D"] >= -20
+    # the improved model breaks both in one event, at the recorded drop
+    res = out["res"]
+    model = res.spec.build(res.params)
+    p = solve_rupture_path(model, points=60, options=RuptureOptions(tol_mm=1e-3))
+    assert len(p.events) == 1 and {e["node"] for e in p.events[0].elements} == set(true)
+    assert d["u_before_mm"] < p.events[0].u_mm <= d["u_after_mm"]
+    assert all(v <= 1.5 for v in chi2_dof_per_channel(res).values())
+
+
+def _weibull_12x2():
+    from panto_mj.model.lattice import Lattice
+    from panto_mj.model.rupture import PivotRupture
+    # pivots 18, 12, 11, then 23 and 24 together, 17 between u = 15 and 26 mm (reference path)
+    return Lattice(12, 2, 13.0, 4), PivotRupture("angle", 0.34, distribution="weibull", modulus=10.0, seed=69)
+
+
+@pytest.mark.slow
+def test_five_event_weibull_sheet_with_positions_recovered_element_by_element_in_order():
+    from panto_mj.discover.report import chi2_dof_per_channel
+    lat, truth = _weibull_12x2()
+    rec, path = _sheet(lat, truth, np.linspace(0, 26, 200), xy=True, seed=5)
+    assert len(path.events) == 5
+    out = estimate_rupture(rec, "pivot")
+    info = out["effect"].info
+    assert (info["n_events"], info["n_elements"]) == (5, 6)
+    for d, ev in zip([d for d in info["drops"] if d["elements"]], path.events):
+        assert d["u_before_mm"] < ev.u_mm <= d["u_after_mm"]
+        assert set(_nodes(d)) == {e["node"] for e in ev.elements}
+        if len(ev.elements) == 1:
+            assert _nodes(d) == [ev.elements[0]["node"]]
+    assert all(v <= 1.5 for v in chi2_dof_per_channel(out["res"]).values())
+
+
+@pytest.mark.slow
+def test_force_only_weibull_sheet_does_not_inflate_the_count_of_breaks():
+    lat, truth = _weibull_12x2()
+    rec, path = _sheet(lat, truth, np.linspace(0, 26, 200), xy=False, seed=6)
+    out = estimate_rupture(rec, "pivot")
+    info = out["effect"].info
+    n_true = sum(len(ev.elements) for ev in path.events)
+    assert info["n_events"] == len(path.events) == 5
+    assert info["n_elements"] <= n_true
+    # the named element or a mirror image of it broke at each event
+    for d, ev in zip([d for d in info["drops"] if d["elements"]], path.events):
+        assert {e["node"] for e in ev.elements} & {e["node"] for e in d["equally_plausible"]}

@@ -11,30 +11,51 @@ links on axial strain, –):
 3. **Drop by drop** (greedy, in order): the model as broken so far is
    followed to the sample before the drop; every intact element's criterion
    is evaluated there (c_b) and at the sample after (c_a, same broken set).
-   The elements within ``CAND_WITHIN`` (15 %) of the largest c_a are the
-   candidates (a weaker element breaking first must have a threshold that
-   much lower; a Weibull modulus of 10 scatters thresholds by ~12 %).  Each
+   The candidates are the elements within ``CAND_WITHIN`` (15 %) of the
+   largest c_a, or within ``CAND_WITHIN_XY`` (50 %) when positions are
+   recorded (the element that broke may be a weak one well below the most
+   loaded: a Weibull modulus of 10 puts the weakest of 30 elements near 0.7
+   of the median; the positions can tell it, the force alone cannot).  Each
    candidate is broken in turn at the sample after the drop and the sheet
-   followed over the samples up to the next drop (≤ ``WINDOW`` samples); its
-   χ² there (force, and positions when recorded) ranks it.  The best is
-   taken; every candidate within ``AMBIGUOUS_DCHI2`` (6, a likelihood ratio
-   of 20) of it is **equally plausible**, and the report says so (without
-   positions, symmetric elements give the same drop).  A **cascade** (several
-   elements in one drop) is followed: while the model's force at the sample
-   after the drop stays above the recorded one by more than ``K_DROP`` σ_R,
-   the next element is chosen the same way in the state left by the
-   earlier ones (its bracket: its criterion before the drop and after the
-   earlier breaks).  For links, every link
-   of the best one's segment is listed too: which link along a segment broke
-   changes only the bending and pivot torques at the segment's ends, which
-   the fitted b, s pin too loosely to claim it (the report names the segment).
-4. **Threshold.**  The element broke between the two samples, so its
-   threshold lies in [c_b, c_a]: the estimate is the middle, its standard
-   error the bracket's width/√12 (uniform within the bracket) combined with
-   the propagated uncertainty of a, b, s (first-order, from the intact
-   fit's covariance — not the whole-curve fit's, which holds the thresholds
-   and so ties a, b, s to the event timing — and finite differences of the
-   criterion, at the first drop; the same relative error at later drops).
+   followed over the samples up to the next drop (≤ ``WINDOW`` samples);
+   its χ² there — the drop itself and every later sample of the window,
+   force and positions (the split nodes move apart), the first drop
+   included — ranks it (more than ``SCREEN`` candidates: first ranked on the
+   ``SCREEN_SAMPLES`` samples after the drop).  The best is taken; every
+   candidate within ``AMBIGUOUS_DCHI2`` (6, a likelihood ratio of 20) of it
+   is **equally plausible**, and the report says so (without positions,
+   mirror-image elements give the same drop).
+   **Each break pays for itself**: the best candidate is broken only if its
+   evidence against breaking nothing more, D = χ²_window(break) −
+   χ²_window(no further break) + ln n (n the recording's residuals: the BIC
+   penalty of its one threshold, σ known), is below −``D_CRIT`` (the
+   calibrated threshold of every other effect).  A drop whose best break
+   is not decisive stays unexplained (reported); after a break the next
+   element is tried the same way in the state left by the earlier ones,
+   at the same sample: a **cascade** is one event, several elements at one
+   u, as many as pay for themselves (≤ ``MAX_CASCADE``).  Within a cascade
+   the data fix the set of elements, not their order (the state after the
+   event is the same): every element of the set is equally plausible as
+   the first.  For links, every link of the best one's segment is listed
+   too: which link along a segment broke changes only the bending and pivot
+   torques at the segment's ends, which the fitted b, s pin too loosely to
+   claim it (the report names the segment).
+4. **Threshold.**  The first element of an event broke between the two
+   samples, so its threshold lies in [c_b, c_a]: the estimate is the middle,
+   its standard error the bracket's width/√12 (uniform within the bracket)
+   combined with the propagated uncertainty of a, b, s (first-order, from
+   the intact fit's covariance — not the whole-curve fit's, which holds the
+   thresholds and so ties a, b, s to the event timing — and finite
+   differences of the criterion, at the first drop; the same relative error
+   at later drops).  A **later element of a cascade** broke at the same u as
+   the previous one, with no sample between: its threshold is only bounded
+   above, by its criterion just after the previous break at the sample after
+   the drop (``bound: 'upper'``, ``upper_bound``; its criterion before the
+   drop is reported as ``lower_bound``).  The model needs a value: the middle
+   of the interval (criterion just before, just after the previous break) at
+   the model's own event, found on the model's path, so the improved model
+   breaks it in the same event (any value there does; the middle is the
+   one farthest from both ends when a, b, s are refitted).
    Strain and angle thresholds inherit the weak identification of a (the
    fibers barely stretch before breaking); the equivalent force or torque
    threshold, fixed by equilibrium, is much better determined.
@@ -46,7 +67,8 @@ links on axial strain, –):
    thresholds held, through the rupture path
    (:class:`panto_mj.identify.rupture.forward.RuptureForward`), so the fit
    follows the sawtooth; its evidence D against the base fit is that of
-   every other candidate, with one parameter per broken element.  Steps 3–5
+   every other candidate, with one parameter per broken element.  The
+   numbers of drops, events and broken elements are reported.  Steps 3–5
    run twice (``PASSES``): the second time from the whole-curve a, b, s, which
    the drop sizes pin better than the samples before the first drop.
 """
@@ -70,12 +92,15 @@ from ...solve.rupture.path import RuptureOptions, solve_rupture_path
 from ...solve.solvers import Status
 from .drops import K_DROP, detect_drops
 from ..selection import D_CRIT, evidence
-from .effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
+from .effect import NEVER, RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
 
 __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
            "WINDOW", "TARGETS", "RUPTURE_NFEV"]
 
-CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the largest at the drop
+CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the largest at the drop (force only)
+CAND_WITHIN_XY = 0.5    # the same with positions (they can tell a weak element from the most loaded one)
+SCREEN = 6              # more candidates than this: ranked first on the SCREEN_SAMPLES samples after the drop
+SCREEN_SAMPLES = 3
 AMBIGUOUS_DCHI2 = 6.0   # candidates within this χ² of the best are equally plausible (likelihood ratio 20)
 WINDOW = 30             # samples after a drop that rank the candidates
 MAX_CANDIDATES = 16
@@ -146,9 +171,9 @@ def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
 class _Greedy:
     """The drop-by-drop estimation of one target (see the module docstring)."""
 
-    def __init__(self, rec, drops, theta, cov, target, criterion, other, others=(), chosen=None):
+    def __init__(self, rec, drops, theta, cov, target, criterion, other, others=()):
         self.rec, self.drops, self.theta, self.cov = rec, drops, dict(theta), cov
-        self.others, self.chosen = list(others), chosen
+        self.others = list(others)
         self.target, self.criterion, self.other = target, criterion, other
         self.lat = rec.lattice
         self.u_max = float(np.max(rec.u_mm))
@@ -156,46 +181,67 @@ class _Greedy:
         self.crit_other = _criterion(target, other, self.lat)
         self.elements, self.values, self.se, self.per_drop = [], [], [], []
         self.se_rel = 0.0
+        self.positions = rec.xy is not None and bool(rec.tracked_nodes)
+        self.n_res = _n_residuals(rec)
 
-    def model(self, theta=None):
+    def model(self, theta=None, elements=None, values=None):
         from ...model.effects.compose import compose
-        eff = FoundRupture(self.target, self.criterion, self.elements, self.values)
+        eff = FoundRupture(self.target, self.criterion, self.elements if elements is None else elements,
+                           self.values if values is None else values)
         comp = compose(self.others + [eff])
         spec = ModelSpec(self.lat, u_max=self.u_max, effects=comp)
         return spec.build({**(theta or self.theta), **fixed_thresholds(comp)})
 
-    def states(self, model, lam_b, lam_a):
-        """(M, q at λ_b, q at λ_a, X_b, X_a): the model as broken so far, before and after the drop's samples."""
-        grid = np.unique(np.concatenate([np.linspace(0.0, lam_b, 25), [lam_b]]))
+    def path_to(self, model, lam):
+        grid = np.unique(np.concatenate([np.linspace(0.0, lam, 25), [lam]]))
         path = solve_rupture_path(model, lams=grid, options=RuptureOptions(tol_mm=_FWD_TOL_MM), opts=OPTS)
-        if path.status is not Status.CONVERGED or path.lam[-1] < lam_b - 1e-12:
-            raise ForwardError(f"the sheet separated before u = {lam_b * self.u_max:.4g} mm ({path.message})")
+        if path.status is not Status.CONVERGED or path.lam[-1] < lam - 1e-12:
+            raise ForwardError(f"the sheet separated before u = {lam * self.u_max:.4g} mm ({path.message})")
+        return path
+
+    def states(self, model, lam_b, lam_a):
+        """(M, q at λ_b, q at λ_a, path): the model as broken so far, before and after the drop's samples."""
+        path = self.path_to(model, lam_b)
         M, qb = state_at(model, path, lam_b)
         r = equilibrium(M, qb, lam_a, OPTS)
         return M, qb, r.u, path
 
     def values_at(self, M, q, lam, crit):
-        v = crit.measure(M, M.positions(q, lam))
-        return v
+        return crit.measure(M, M.positions(q, lam))
 
-    def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref, fixed=None):
-        """Candidates (criterion within CAND_WITHIN of the largest now) broken in turn: {element: window χ²}."""
+    def _broken(self, model, M, q, lam_a, piv, links, e):
+        """(model with element e broken too, its q at λ_a from the state (M, q))."""
+        p2, l2 = (piv + [int(self.lat.pivots[e])], links) if self.target == "pivot" else (piv, links + [e])
+        Me = break_elements(model, pivots=p2, links=l2)
+        X = extend_positions(M.positions(q, lam_a), M, Me)
+        Me, _ = anchor_free_fragments(Me, X)
+        return Me, Me.displacements(X)
+
+    def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref):
+        """Candidates broken in turn: ({element: window χ²}, {element: state}, number of candidates).
+
+        Candidates: the elements whose criterion is within ``CAND_WITHIN`` (force only) or
+        ``CAND_WITHIN_XY`` (positions recorded: the element that broke need not be the most loaded one,
+        and the positions can tell) of the largest now, at most ``MAX_CANDIDATES``; more than ``SCREEN``
+        are first ranked on the ``SCREEN_SAMPLES`` samples after the drop, the best ``SCREEN`` (and their
+        exact ties: mirror images) ranked on the whole window."""
         c = c_now.copy()
         c[list(exclude)] = -np.inf
         top = float(np.max(c))
         order = np.argsort(-c)
-        cand = [int(e) for e in order if c[e] >= (1 - CAND_WITHIN) * top][:MAX_CANDIDATES]
+        within = CAND_WITHIN_XY if self.positions else CAND_WITHIN
+        cand = [int(e) for e in order if np.isfinite(c[e]) and c[e] >= (1 - within) * top][:MAX_CANDIDATES]
         ties = [int(e) for e in order if c[e] >= top * (1 - 1e-6)]
-        cand = [fixed] if fixed is not None else list(dict.fromkeys(ties + cand))
-        chi, states = {}, {}
-        for e in cand:
-            p2, l2 = (piv + [int(self.lat.pivots[e])], links) if self.target == "pivot" else (piv, links + [e])
-            Me = break_elements(model, pivots=p2, links=l2)
-            X = extend_positions(M.positions(q, lam_a), M, Me)
-            Me, _ = anchor_free_fragments(Me, X)
-            states[e] = (Me, Me.displacements(X))
-            chi[e] = 0.0 if len(cand) == 1 else _window_chi2(Me, states[e][1], lam_a, self.rec, idx, self.u_max, ref)
-        return chi, states, len(cand)
+        cand = list(dict.fromkeys(ties + cand))
+        states = {e: self._broken(model, M, q, lam_a, piv, links, e) for e in cand}
+        if len(cand) > SCREEN:
+            short = {e: _window_chi2(*states[e], lam_a, self.rec, idx[:SCREEN_SAMPLES], self.u_max, ref)
+                     for e in cand}
+            ranked = sorted(short, key=short.get)
+            lim = short[ranked[SCREEN - 1]]
+            cand = [e for e in ranked if short[e] <= lim * (1 + 1e-9) + 1e-9]
+        chi = {e: _window_chi2(*states[e], lam_a, self.rec, idx, self.u_max, ref) for e in cand}
+        return chi, states, len(states)
 
     def step(self, k, d):
         rec, u_max = self.rec, self.u_max
@@ -207,17 +253,21 @@ class _Greedy:
         nxt = self.drops[k + 1].before if k + 1 < len(self.drops) else len(rec.u_mm) - 1
         idx = np.arange(d.after, min(nxt, d.after + WINDOW - 1) + 1)
         piv, links = broken_at(path, lam_b, self.lat)
-        nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
+        nodes = np.array(rec.tracked_nodes, int) - 1 if self.positions else np.array([], int)
         ref = (d.before, *_observed(M, qb, lam_b, nodes))
-        fixed = self.chosen[k] if self.chosen is not None else None
-        els, first = [], None
-        while True:                                    # the drop's elements: a cascade while R stays too high
+        penalty = float(np.log(max(self.n_res, 2)))
+        els, first, rejected = [], None, None
+        while len(els) < MAX_CASCADE:                  # the drop's elements: each must pay for itself
             ca = self.values_at(M, qa, lam_a, self.crit)
             oa = self.values_at(M, qa, lam_a, self.crit_other)
-            pick = None if fixed is None else fixed[len(els)]
             chi, states, ncand = self._rank(model, M, qa, lam_a, ca, self.elements + [x["index"] for x in els],
-                                            piv, links, idx, ref, pick)
+                                            piv, links, idx, ref)
             best = min(chi, key=chi.get)
+            chi0 = _window_chi2(M, qa, lam_a, rec, idx, u_max, ref)       # no further break
+            D = float(chi[best] - chi0 + penalty) if np.isfinite(chi0) else -np.inf
+            if not D < -D_CRIT:
+                rejected = {"element": self.crit.describe_element(self.lat, best), "evidence_D": D}
+                break
             if first is None:
                 plaus = [e for e in chi if chi[e] - chi[best] <= AMBIGUOUS_DCHI2]
                 if self.target == "link":              # the place along a segment is not claimed (see above)
@@ -227,42 +277,83 @@ class _Greedy:
                          "dchi": {str(self._where(e)): float(chi[e] - chi[best])
                                   for e in sorted(chi, key=chi.get)[:6]}}
             lo, hi = float(cb[best]), float(ca[best])
-            thr = 0.5 * (lo + hi)
-            se_b = abs(hi - lo) / np.sqrt(12.0)
-            if k == 0 and not els:
-                se_p = self.propagated(best, lam_b, lam_a)
-                self.se_rel = se_p / thr if thr else 0.0
-            else:
-                se_p = self.se_rel * thr
-            els.append({"index": int(best), "element": self.crit.describe_element(self.lat, best), "threshold": thr,
-                        "stderr": float(np.hypot(se_b, se_p)), "bracket": [lo, hi], "se_bracket": se_b,
-                        "se_params": se_p, "equivalent": {"criterion": self.other, "threshold": 0.5 * (ob[best] + oa[best]),
-                                                          "bracket": [float(ob[best]), float(oa[best])]}})
+            x = {"index": int(best), "element": self.crit.describe_element(self.lat, best), "bracket": [lo, hi],
+                 "evidence_D": D, "delta_chi2_window": float(chi[best] - chi0)}
+            if not els:                                # broke between the two samples: [c_b, c_a]
+                thr = 0.5 * (lo + hi)
+                se_b = abs(hi - lo) / np.sqrt(12.0)
+                if k == 0 or self.se_rel == 0.0:
+                    se_p = self.propagated(best, lam_b, lam_a)
+                    self.se_rel = se_p / thr if thr else 0.0
+                else:
+                    se_p = self.se_rel * thr
+                x.update(threshold=thr, bound="bracket", stderr=float(np.hypot(se_b, se_p)), se_bracket=se_b,
+                         se_params=se_p, value=thr,
+                         equivalent={"criterion": self.other, "threshold": 0.5 * (ob[best] + oa[best]),
+                                     "bracket": [float(ob[best]), float(oa[best])]})
+            else:                                      # a cascade: only bounded above (see the docstring)
+                se_p = self.se_rel * hi
+                x.update(threshold=hi, bound="upper", upper_bound=hi, lower_bound=lo, stderr=float(se_p),
+                         se_bracket=None, se_params=se_p, value=hi,
+                         equivalent={"criterion": self.other, "threshold": float(oa[best]), "bound": "upper",
+                                     "bracket": [float(ob[best]), float(oa[best])]})
+            els.append(x)
             M, q0 = states[best]
             if self.target == "pivot":
                 piv = piv + [int(self.lat.pivots[best])]
             else:
                 links = links + [best]
-            r = equilibrium(M, q0, lam_a, OPTS)
-            qa = r.u
-            excess = (M.evaluate(qa, lam_a, hessian=False).R - rec.R_N[d.after]) / rec.sigma["R_N"]
-            more = (len(els) < len(fixed)) if fixed is not None else (excess > K_DROP and len(els) < MAX_CASCADE)
-            if not more:
-                break
+            qa = equilibrium(M, q0, lam_a, OPTS).u
+        if els:
+            self._place_cascade(els, lam_b, lam_a)
         for x in els:
             self.elements.append(x["index"])
-            self.values.append(x["threshold"])
-            self.se.append(x["stderr"])
-        e0 = els[0]
-        self.per_drop.append({
-            "drop": k + 1, "u_before_mm": d.u_before_mm, "u_after_mm": d.u_after_mm, "R_before_N": d.R_before_N,
-            "R_after_N": d.R_after_N, "size_N": d.size_N, "z": d.z,
-            **{key: e0[key] for key in ("element", "threshold", "stderr", "bracket", "se_bracket", "se_params",
-                                        "equivalent")},
-            "elements": els, "candidates": first["ncand"], "window_samples": int(len(idx)),
-            "equally_plausible": [self.crit.describe_element(self.lat, e) for e in first["plaus"]],
-            "delta_chi2": first["dchi"],
-        })
+            self.values.append(x["value"])
+            self.se.append(x["stderr"] if x["bound"] == "bracket" else
+                           float(np.hypot((x["upper_bound"] - x["value"]) / np.sqrt(3.0), x["se_params"])))
+        row = {"drop": k + 1, "u_before_mm": d.u_before_mm, "u_after_mm": d.u_after_mm, "R_before_N": d.R_before_N,
+               "R_after_N": d.R_after_N, "size_N": d.size_N, "z": d.z, "elements": els,
+               "window_samples": int(len(idx)), "rejected_next": rejected}
+        if els:
+            e0 = els[0]
+            row.update({key: e0[key] for key in ("element", "threshold", "stderr", "bracket", "se_bracket",
+                                                 "se_params", "equivalent", "evidence_D")})
+            plaus = list(first["plaus"])
+            if len(els) > 1:                           # one event: the data fix the set, not the order in it
+                plaus += [x["index"] for x in els[1:] if x["index"] not in plaus]
+            row.update(candidates=first["ncand"], cascade=len(els) > 1,
+                       equally_plausible=[self.crit.describe_element(self.lat, e) for e in plaus],
+                       delta_chi2=first["dchi"])
+        else:
+            row.update(element=None, cascade=False, equally_plausible=[], delta_chi2={}, explained_by_break=False)
+        self.per_drop.append(row)
+
+    def _place_cascade(self, els, lam_b, lam_a):
+        """Model thresholds of the later elements of a cascade: inside (criterion just before, just after
+        the previous break) at the model's own event, so the improved model breaks them in that event.
+
+        The data bound each later threshold only above (by its criterion after the previous break at the
+        sample after the drop, ``upper_bound``); where inside the bound it lies the data cannot say, and
+        any value there reproduces the cascade: the middle of the interval at the model's event is the
+        one farthest from both ends (robust to the small shift of the event when a, b, s are refitted)."""
+        for j in range(1, len(els)):
+            done = [x["index"] for x in els[:j]]
+            elements = self.elements + done + [els[j]["index"]]
+            values = self.values + [x["value"] for x in els[:j]] + [NEVER]
+            try:
+                path = self.path_to(self.model(elements=elements, values=values), lam_a)
+            except ForwardError:
+                path = None
+            ev = None if path is None else next(
+                (e for e in path.events if any(el["index"] == done[-1] for el in e.elements)), None)
+            if ev is None:
+                continue                                # no event in the model: keep the bound
+            Xb, Xa = path.X[ev.row_before], path.X[ev.row_after]
+            e = els[j]["index"]
+            lo = float(self.crit.measure(path.model, Xb)[e])
+            hi = float(self.crit.measure(path.model, Xa)[e])
+            els[j]["model_interval"] = [lo, hi]
+            els[j]["value"] = 0.5 * (lo + hi) if hi > lo else min(hi, els[j]["upper_bound"])
 
     def _where(self, e):
         d = self.crit.describe_element(self.lat, e)
@@ -284,6 +375,21 @@ class _Greedy:
                 vals.append(self.values_at(M, r.u, lam_m, self.crit)[e])
             g[j] = (vals[0] - vals[1]) / (2 * h)
         return float(np.sqrt(max(g @ self.cov @ g, 0.0)))
+
+
+def counts(per_drop) -> dict:
+    """Numbers of drops, events (drops a break explains) and broken elements of an estimation."""
+    return {"n_drops": len(per_drop), "n_events": sum(1 for d in per_drop if d["elements"]),
+            "n_elements": sum(len(d["elements"]) for d in per_drop),
+            "n_cascades": sum(1 for d in per_drop if len(d["elements"]) > 1)}
+
+
+def _n_residuals(rec):
+    """Finite residuals of a recording (force samples and tracked coordinates): the n of the BIC penalty."""
+    n = int(np.isfinite(np.asarray(rec.R_N, float)).sum())
+    if rec.xy is not None:
+        n += int(np.isfinite(np.asarray(rec.xy, float)).sum())
+    return n
 
 
 def _cov(res):
@@ -325,11 +431,17 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
         g = _Greedy(rec, drops, theta, cov, target, crit, other)
         for k, d in enumerate(drops):
             g.step(k, d)
+            row = g.per_drop[-1]
             say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
-                f"{g._where(g.elements[-1])} ({len(g.per_drop[-1]['equally_plausible'])} equally plausible)")
-        info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP, "positions": rec.xy is not None,
+                + (", ".join(str(g._where(x["index"])) for x in row["elements"])
+                   + f" ({len(row['equally_plausible'])} equally plausible)" if row["elements"]
+                   else "no break pays for it"))
+        if not g.elements:
+            raise ValueError(f"no {target} break pays for itself at any of the {len(drops)} drops "
+                             f"(evidence D ≥ −{D_CRIT:g} for each)")
+        info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP, "positions": g.positions,
                 "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd + 1,
-                "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1)}
+                "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop)}
         eff = FoundRupture(target, crit, g.elements, g.values, info)
         say(f"{target} rupture (pass {rnd + 1}): whole-curve fit through the rupture path")
         res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
@@ -480,7 +592,10 @@ def rupture_task_fit(task) -> dict:
             g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others)
             for k, d in enumerate(drops):
                 g.step(k, d)
-            info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta), "stderr_per_element": g.se}
+            if not g.elements:
+                raise ValueError("with the other effect no break pays for itself at any drop")
+            info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta), "stderr_per_element": g.se,
+                    **counts(g.per_drop)}
             eff = FoundRupture(r.target, r.criterion, g.elements, g.values, info)
             res = _fit_through(task.recs, others + [eff], theta, JOINT_RUPTURE_NFEV, task.fixed)
         res.log = []

@@ -2,10 +2,14 @@
 
 For each force drop: where (grip travel before/after, size, the element
 named in the shared numbering, every element of a cascade), the threshold
-with its standard error and bracket, the equivalent threshold in the other
-criterion of the target, and the elements equally plausible with it (the
-ambiguity, stated in words: without positions, mirror-image elements give
-the same drop).  See :mod:`panto_mj.discover.rupture` for how they are found.
+with its standard error and bracket (the first element of an event) or its
+upper bound (the later elements of a cascade: ``bound: 'upper'``), the
+equivalent threshold in the other criterion of the target, the evidence D
+of each break, and the elements equally plausible with it (the ambiguity,
+stated in words: without positions, mirror-image elements give the same
+drop; within a cascade the data fix the set of elements, not their order).
+The block counts the drops, the events (drops a break explains) and the
+broken elements.  See :mod:`panto_mj.discover.rupture` for how they are found.
 """
 from __future__ import annotations
 
@@ -19,16 +23,26 @@ def rupture_report(entry, effect) -> dict:
     info = effect.info
     drops = info.get("drops", [])
     amb = [d for d in drops if len(d["equally_plausible"]) > 1]
+    ev = [d for d in drops if d.get("elements")]
     return {"criterion": info.get("criterion"), "drops": drops,
+            "n_drops": len(drops), "n_events": len(ev), "n_elements": sum(len(d["elements"]) for d in ev),
+            "n_cascades": sum(1 for d in ev if len(d["elements"]) > 1),
+            "unexplained_drops": [d["drop"] for d in drops if not d.get("elements")],
             "criterion_note": (f"with the linear laws of Eqs. 2–3 the {info.get('criterion')} criterion and "
-                               f"its equivalent ({drops[0]['equivalent']['criterion']}) predict the same breaks; "
-                               f"each drop lists the equivalent threshold") if drops else "",
+                               f"its equivalent ({ev[0]['equivalent']['criterion']}) predict the same breaks; "
+                               f"each drop lists the equivalent threshold") if ev else "",
+            "bound_note": ("the later elements of a cascade break at the same u as the first, with no sample "
+                           "between: their thresholds are upper bounds (≤ the criterion just after the previous "
+                           "break), bound 'upper'; the model uses a value inside the bound that reproduces the "
+                           "cascade") if any(len(d["elements"]) > 1 for d in ev) else "",
             "ambiguous": bool(amb),
             "ambiguity_note": ("; ".join(
                 f"drop {d['drop']}: {len(d['equally_plausible'])} elements are equally plausible "
                 f"({', '.join(_elem(x) for x in d['equally_plausible'][:8])}"
                 f"{', …' if len(d['equally_plausible']) > 8 else ''}) — "
-                + ("the drop sizes cannot tell them apart (no positions)" if not info.get("positions")
+                + ("one cascade: the data fix the set, not the order" if d.get("cascade") and
+                   len(d["equally_plausible"]) <= len(d["elements"]) else
+                   "the drop sizes cannot tell them apart (no positions)" if not info.get("positions")
                    else "positions do not tell them apart") for d in amb) or "each drop names one element")}
 
 
@@ -80,15 +94,20 @@ def attach_rupture(report, improved, lattice) -> None:
         drops = eff.info.get("drops", [])
         unit = eff.unit
         parts = []
-        for d in drops[:3]:
+        ev = [d for d in drops if d.get("elements")]
+        for d in ev[:3]:
             eq = d["equivalent"]
+            later = d["elements"][1:]
             parts.append(f"drop {d['drop']} at u = {d['u_after_mm']:.3g} mm ({d['size_N']:.3g} N): {_elem(d['element'])}"
                          f" at {eff.criterion} {d['threshold']:.4g} ± {d['stderr']:.2g} {unit}"
                          f" (≡ {eq['criterion']} {eq['threshold']:.4g})"
-                         + (f", then {len(d['elements']) - 1} more in a cascade" if len(d.get("elements", [])) > 1
-                            else ""))
-        more = f"; {len(drops) - 3} more drops in the report" if len(drops) > 3 else ""
-        lines.append(f"Rupture ({eff.name}, {len(drops)} force drop{'s' if len(drops) != 1 else ''}): "
+                         + (f", then in the same event (cascade) " + ", ".join(
+                             f"{_elem(x['element'])} at ≤ {x['upper_bound']:.4g}" for x in later) if later else ""))
+        more = f"; {len(ev) - 3} more events in the report" if len(ev) > 3 else ""
+        rb = ent["rupture"]
+        lines.append(f"Rupture ({eff.name}, {rb['n_drops']} force drop{'s' if rb['n_drops'] != 1 else ''}, "
+                     f"{rb['n_events']} event{'s' if rb['n_events'] != 1 else ''}, {rb['n_elements']} broken "
+                     f"element{'s' if rb['n_elements'] != 1 else ''}): "
                      + "; ".join(parts) + more + ". " + _sentence(ent["rupture"]["ambiguity_note"]) + ".")
     if lines:
         report["explanation"] = (report.get("explanation", "") + " " + " ".join(lines)).strip()
