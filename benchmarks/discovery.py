@@ -201,6 +201,8 @@ def rupture_thresholds(r):
     for e in r["effects"]:
         rup = e.get("rupture") or {}
         for d in rup.get("drops", []):
+            if not d.get("elements"):                  # a drop no break paid for
+                continue
             out[f"{PNAME[rup['criterion']]}_{d['drop']}"] = d["threshold"]
             out[f"{PNAME[d['equivalent']['criterion']]}_{d['drop']}"] = d["equivalent"]["threshold"]
     return out
@@ -227,7 +229,7 @@ def rupture_rows(results, key):
             print(f"{n:>10} {len(key[n]['events']):>6} {'-':>5} {str(sorted(tp)[0]):>22} {'-':>22} {'-':>9} "
                   f"{'no rupture':>10}")
             continue
-        d0 = rup["drops"][0]
+        d0 = next(d for d in rup["drops"] if d.get("elements"))
         named = _place(d0["element"])
         plaus = {_place(e) for e in d0["equally_plausible"]}
         place = "named" if named in tp else ("ambiguous" if tp & plaus else "missed")
@@ -235,6 +237,66 @@ def rupture_rows(results, key):
         print(f"{n:>10} {len(key[n]['events']):>6} {len(rup['drops']):>5} {str(sorted(tp)[0]):>22} "
               f"{str(named):>22} {len(plaus):>9} {place:>10}")
     print(f"first broken element named or among the equally plausible: {hits}/{len(rows)}")
+    rupture_sequences(results, key, rows)
+
+
+def _event_places(d):
+    return {_norm(_place(x["element"])) for x in d.get("elements", [])}
+
+
+def _norm(place):
+    kind, where = place
+    return (kind, tuple(sorted(where)) if kind == "link" else where)
+
+
+def _mirrors(spec):
+    """Node maps (1-based main nodes) of the sheet's mirror images: identity, left-right, up-down, both."""
+    from panto_mj.model.lattice import Lattice
+    lat = Lattice(spec["nx"], spec["ny"], spec["pitch_mm"], spec["subdivisions"])
+    X = lat.X0[:lat.n_main]
+    c = 0.5 * (X.min(0) + X.max(0))
+    maps = []
+    for flip in ((1, 1), (-1, 1), (1, -1), (-1, -1)):
+        Y = c + (X - c) * np.array(flip, float)
+        d = np.linalg.norm(X[None, :, :] - Y[:, None, :], axis=2)
+        maps.append({i + 1: int(np.argmin(d[i])) + 1 for i in range(len(X))})
+    return maps
+
+
+def _mapped(places, m):
+    return {(k, m[w]) if k == "pivot" else (k, tuple(sorted(m[v] for v in w))) for k, w in places}
+
+
+def rupture_sequences(results, key, rows):
+    """Every event of the truth against the events found, in order: 'named' when the event's set of elements
+    is the one found, 'mirror' when the whole sequence found is one mirror image of the truth (the same map
+    for every event: what force alone can tell), '-' otherwise; the counts of events and elements, the
+    verdict and χ²/dof per channel after."""
+    print(f"\n{'recording':>10} {'verdict':>9} {'events t/f':>10} {'elements t/f':>12} {'in order':>8} "
+          f"{'chi2/dof after':>24}  events (truth -> found)")
+    for n in rows:
+        r, truth = results[n], key[n]["events"]
+        rup = next((e["rupture"] for e in r["effects"] if e.get("rupture")), None)
+        ch = r.get("improved_fit", {}).get("chi2_dof_per_channel", {}) if r.get("improved_fit") else {}
+        chs = " ".join(f"{k} {v:.2f}" for k, v in ch.items()) or "-"
+        nt = sum(len(ev["elements"]) for ev in truth)
+        if rup is None:
+            print(f"{n:>10} {r['verdict']:>9} {len(truth):>4}/{'-':<5} {nt:>5}/{'-':<6} {'-':>8} {chs:>24}")
+            continue
+        found = [d for d in rup["drops"] if d.get("elements")]
+        tsets = [{_norm(_place(e)) for e in ev["elements"]} for ev in truth]
+        fsets = [_event_places(d) for d in found]
+        maps = _mirrors(key[n]["lattice"])
+        score = [sum(_mapped(f, m) == t for f, t in zip(fsets, tsets)) for m in maps]
+        g = 0 if score[0] == max(score) else int(np.argmax(score))
+        marks = ["named" if f == t else ("mirror" if _mapped(f, maps[g]) == t else "-")
+                 for f, t in zip(fsets, tsets)] + ["-"] * max(0, len(tsets) - len(fsets))
+        ok = len(found) == len(truth) and all(m != "-" for m in marks)
+        nf = sum(len(d["elements"]) for d in found)
+        show = lambda ps: sorted(str(w) for _, w in ps)
+        seq = "; ".join(f"{show(t)}->{show(f)}({m})" for t, f, m in zip(tsets, fsets, marks))
+        print(f"{n:>10} {r['verdict']:>9} {len(truth):>4}/{len(found):<5} {nt:>5}/{nf:<6} {'yes' if ok else 'no':>8} "
+              f"{chs:>24}  {seq}")
 
 
 def calibration(n_per, jobs, resume=False):

@@ -305,3 +305,25 @@ def test_force_only_weibull_sheet_does_not_inflate_the_count_of_breaks():
     # the named element or a mirror image of it broke at each event
     for d, ev in zip([d for d in info["drops"] if d["elements"]], path.events):
         assert {e["node"] for e in ev.elements} & {e["node"] for e in d["equally_plausible"]}
+
+
+def test_prescribed_breaks_between_samples_predict_what_the_thresholds_do_and_are_smooth_in_a():
+    from panto_mj.identify.rupture.prescribed import PrescribedBreaks
+    lat = paper_specimen()
+    u = np.concatenate([np.linspace(0, 11, 60), np.linspace(11, 6, 8)[1:], np.linspace(6, 13, 20)[1:]])
+    exact, path = _exact(u)
+    events = []
+    for ev in path.events:                        # anywhere between the two samples around the event
+        i = int(np.searchsorted(u[:60], ev.u_mm)) if ev.u_mm < 11 else 60 + 7 + int(np.searchsorted(u[67:], ev.u_mm))
+        lo, hi = u[i - 1], u[i]
+        events.append((lo + 0.3 * (hi - lo), [], [e["index"] for e in ev.elements]))
+    rec = make_recording(lat, u, np.zeros_like(u))
+    f = PrescribedBreaks(rec, ModelSpec(lat, u_max=13.0), events=events, max_points=10 ** 6)
+    pred = f.predict(BASE)
+    assert np.max(np.abs(pred.R - exact.R)) < 1e-6                  # N
+    on = u <= path.u_mm[-1]                       # the exact path stops once the sheet has separated
+    assert np.max(np.abs(pred.xy[on] - exact.xy[on])) < 1e-5        # mm
+    # smooth in a: the central second difference of R is O(h²) smaller than the first
+    Rs = [f.predict({**BASE, "a": 6.5 + h}).R for h in (-1e-3, 0.0, 1e-3)]
+    d1, d2 = np.abs(Rs[2] - Rs[0]).max(), np.abs(Rs[2] - 2 * Rs[1] + Rs[0]).max()
+    assert d2 < 1e-2 * d1

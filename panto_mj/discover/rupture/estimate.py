@@ -25,6 +25,10 @@ links on axial strain, –):
    candidate within ``AMBIGUOUS_DCHI2`` (6, a likelihood ratio of 20) of it
    is **equally plausible**, and the report says so (without positions,
    mirror-image elements give the same drop).
+   A candidate must be admissible: loaded now beyond the largest criterion
+   it carried at any earlier state of the model as broken so far (else it
+   would have broken then); that largest value is also the lower end of its
+   bracket.
    **Each break pays for itself**: the best candidate is broken only if its
    evidence against breaking nothing more, D = χ²_window(break) −
    χ²_window(no further break) + ln n (n the recording's residuals: the BIC
@@ -84,6 +88,7 @@ from ...identify.fit import SOLVE_ERRORS, fit
 from ...identify.forward import Forward, ForwardError
 from ...identify.starts import grid_starts, search as grid_search
 from ...identify.rupture.forward import OPTS, RuptureForward, broken_at, state_at
+from ...identify.rupture.prescribed import PrescribedBreaks
 from ...model.params import ModelSpec
 from ...model.rupture import anchor_free_fragments, break_elements, extend_positions
 from ...model.rupture.criteria import BoundCriterion
@@ -105,9 +110,10 @@ AMBIGUOUS_DCHI2 = 6.0   # candidates within this χ² of the best are equally pl
 WINDOW = 30             # samples after a drop that rank the candidates
 MAX_CANDIDATES = 16
 MAX_CASCADE = 8         # most elements named in one drop
-RUPTURE_NFEV = 4        # least-squares iterations of a fit through the rupture path (finite differences)
+RUPTURE_NFEV = 2        # least-squares iterations of the final fit through the rupture path (finite differences)
+PRESCRIBED_NFEV = 12    # least-squares iterations of the whole-curve fit with the breaks prescribed at the drops
 PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
-JOINT_RUPTURE_NFEV = 4  # the same in a joint refit with another effect (its parameters come from the intact samples)
+JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (after its prescribed-break fit)
 TARGETS = (("pivot", "angle", "torque"), ("link", "strain", "force"))
 _FWD_TOL_MM = 1e-2      # event location tolerance of the forward model, mm (samples are ≥ 0.05 mm apart)
 
@@ -171,8 +177,11 @@ def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
 class _Greedy:
     """The drop-by-drop estimation of one target (see the module docstring)."""
 
-    def __init__(self, rec, drops, theta, cov, target, criterion, other, others=()):
+    def __init__(self, rec, drops, theta, cov, target, criterion, other, others=(), fixed=None):
+        """``fixed``: the per-drop rows of an earlier estimation whose elements are kept (only the
+        brackets, bounds and model values are computed again, at ``theta``)."""
         self.rec, self.drops, self.theta, self.cov = rec, drops, dict(theta), cov
+        self.fixed = fixed
         self.others = list(others)
         self.target, self.criterion, self.other = target, criterion, other
         self.lat = rec.lattice
@@ -217,7 +226,15 @@ class _Greedy:
         Me, _ = anchor_free_fragments(Me, X)
         return Me, Me.displacements(X)
 
-    def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref):
+    def history_max(self, path):
+        """Largest criterion of every element along ``path`` (the model as broken so far, up to the sample
+        before the drop): an element that breaks now has its threshold above it (it did not break then)."""
+        out = np.full(len(self.crit.thresholds), -np.inf)
+        for X in path.X:
+            out = np.maximum(out, self.crit.measure(path.model, X))
+        return out
+
+    def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref, hist=None):
         """Candidates broken in turn: ({element: window χ²}, {element: state}, number of candidates).
 
         Candidates: the elements whose criterion is within ``CAND_WITHIN`` (force only) or
@@ -227,6 +244,10 @@ class _Greedy:
         exact ties: mirror images) ranked on the whole window."""
         c = c_now.copy()
         c[list(exclude)] = -np.inf
+        if hist is not None:                           # admissible: loaded now beyond all it carried before
+            c[c <= hist] = -np.inf
+        if not np.isfinite(c).any():
+            return {}, {}, 0
         top = float(np.max(c))
         order = np.argsort(-c)
         within = CAND_WITHIN_XY if self.positions else CAND_WITHIN
@@ -248,7 +269,8 @@ class _Greedy:
         lam_b, lam_a = d.u_before_mm / u_max, d.u_after_mm / u_max
         model = self.model()
         M, qb, qa, path = self.states(model, lam_b, lam_a)
-        cb = self.values_at(M, qb, lam_b, self.crit)
+        hist = self.history_max(path)
+        cb = np.maximum(self.values_at(M, qb, lam_b, self.crit), hist)
         ob = self.values_at(M, qb, lam_b, self.crit_other)
         nxt = self.drops[k + 1].before if k + 1 < len(self.drops) else len(rec.u_mm) - 1
         idx = np.arange(d.after, min(nxt, d.after + WINDOW - 1) + 1)
@@ -257,14 +279,31 @@ class _Greedy:
         ref = (d.before, *_observed(M, qb, lam_b, nodes))
         penalty = float(np.log(max(self.n_res, 2)))
         els, first, rejected = [], None, None
+        prev = self.fixed[k] if self.fixed is not None else None
         while len(els) < MAX_CASCADE:                  # the drop's elements: each must pay for itself
             ca = self.values_at(M, qa, lam_a, self.crit)
             oa = self.values_at(M, qa, lam_a, self.crit_other)
-            chi, states, ncand = self._rank(model, M, qa, lam_a, ca, self.elements + [x["index"] for x in els],
-                                            piv, links, idx, ref)
-            best = min(chi, key=chi.get)
-            chi0 = _window_chi2(M, qa, lam_a, rec, idx, u_max, ref)       # no further break
-            D = float(chi[best] - chi0 + penalty) if np.isfinite(chi0) else -np.inf
+            if prev is not None:                       # elements kept from the earlier estimation
+                if len(els) == len(prev["elements"]):
+                    rejected = prev["rejected_next"]
+                    break
+                px = prev["elements"][len(els)]
+                best = px["index"]
+                states = {best: self._broken(model, M, qa, lam_a, piv, links, best)}
+                chi, chi0, D = {best: px["delta_chi2_window"]}, 0.0, px["evidence_D"]
+                if first is None:
+                    first = {"plaus": [e["index"] for e in prev["equally_plausible"]], "ncand": prev["candidates"],
+                             "dchi": prev["delta_chi2"]}
+            else:
+                chi, states, ncand = self._rank(model, M, qa, lam_a, ca, self.elements + [x["index"] for x in els],
+                                                piv, links, idx, ref, hist)
+                if not chi:
+                    rejected = {"element": None, "evidence_D": None,
+                                "why": "no intact element is loaded beyond the largest criterion it carried before"}
+                    break
+                best = min(chi, key=chi.get)
+                chi0 = _window_chi2(M, qa, lam_a, rec, idx, u_max, ref)       # no further break
+                D = float(chi[best] - chi0 + penalty) if np.isfinite(chi0) else -np.inf
             if not D < -D_CRIT:
                 rejected = {"element": self.crit.describe_element(self.lat, best), "evidence_D": D}
                 break
@@ -279,6 +318,8 @@ class _Greedy:
             lo, hi = float(cb[best]), float(ca[best])
             x = {"index": int(best), "element": self.crit.describe_element(self.lat, best), "bracket": [lo, hi],
                  "evidence_D": D, "delta_chi2_window": float(chi[best] - chi0)}
+            if prev is not None:
+                x["delta_chi2_window"] = prev["elements"][len(els)]["delta_chi2_window"]
             if not els:                                # broke between the two samples: [c_b, c_a]
                 thr = 0.5 * (lo + hi)
                 se_b = abs(hi - lo) / np.sqrt(12.0)
@@ -307,6 +348,7 @@ class _Greedy:
         if els:
             self._place_cascade(els, lam_b, lam_a)
         for x in els:
+            x["delta_chi2_window"] = x.get("delta_chi2_window", 0.0)
             self.elements.append(x["index"])
             self.values.append(x["value"])
             self.se.append(x["stderr"] if x["bound"] == "bracket" else
@@ -319,7 +361,7 @@ class _Greedy:
             row.update({key: e0[key] for key in ("element", "threshold", "stderr", "bracket", "se_bracket",
                                                  "se_params", "equivalent", "evidence_D")})
             plaus = list(first["plaus"])
-            if len(els) > 1:                           # one event: the data fix the set, not the order in it
+            if len(els) > 1 and prev is None:                           # one event: the data fix the set, not the order in it
                 plaus += [x["index"] for x in els[1:] if x["index"] not in plaus]
             row.update(candidates=first["ncand"], cascade=len(els) > 1,
                        equally_plausible=[self.crit.describe_element(self.lat, e) for e in plaus],
@@ -348,9 +390,9 @@ class _Greedy:
                 (e for e in path.events if any(el["index"] == done[-1] for el in e.elements)), None)
             if ev is None:
                 continue                                # no event in the model: keep the bound
-            Xb, Xa = path.X[ev.row_before], path.X[ev.row_after]
+            Xa = path.X[ev.row_after]
             e = els[j]["index"]
-            lo = float(self.crit.measure(path.model, Xb)[e])
+            lo = max(float(self.crit.measure(path.model, X)[e]) for X in path.X[: ev.row_before + 1])
             hi = float(self.crit.measure(path.model, Xa)[e])
             els[j]["model_interval"] = [lo, hi]
             els[j]["value"] = 0.5 * (lo + hi) if hi > lo else min(hi, els[j]["upper_bound"])
@@ -439,18 +481,23 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
         if not g.elements:
             raise ValueError(f"no {target} break pays for itself at any of the {len(drops)} drops "
                              f"(evidence D ≥ −{D_CRIT:g} for each)")
-        info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP, "positions": g.positions,
-                "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd + 1,
-                "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop)}
-        eff = FoundRupture(target, crit, g.elements, g.values, info)
-        say(f"{target} rupture (pass {rnd + 1}): whole-curve fit through the rupture path")
-        res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
-        if best is None or res.chi2 < best[1].chi2:
-            best = (eff, res)
-        theta = {k: res.params[k] for k in ("a", "b", "s")}
-        # cov stays the intact fit's: with the thresholds held, the whole-curve fit pins a, b, s through
-        # the event timing too, a constraint that is the thresholds' own and would shrink their SE
-    eff, res = best
+        say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops")
+        whole = _prescribed_fit([rec], [], g, theta, {}, PRESCRIBED_NFEV)
+        if best is None or whole.chi2 < best[1].chi2:
+            best = (g, whole, rnd + 1)
+        theta = {k: whole.params[k] for k in ("a", "b", "s")}
+    g0, whole, rnd = best
+    theta = {k: whole.params[k] for k in ("a", "b", "s")}
+    # the thresholds at the fitted a, b, s: brackets, bounds and model values of the same elements
+    g = _Greedy(rec, drops, theta, cov, target, crit, other, fixed=g0.per_drop)
+    for k, d in enumerate(drops):
+        g.step(k, d)
+    info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP,
+            "positions": g.positions, "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd,
+            "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop)}
+    eff = FoundRupture(target, crit, g.elements, g.values, info)
+    say(f"{target} rupture: whole-curve fit through the rupture path, thresholds held")
+    res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
     return {"effect": eff, "res": res, "intact": intact, "drops": drops}
 
 
@@ -501,6 +548,27 @@ def _intact_with(pre, others, start, fixed, max_nfev):
         if best is not None:
             others = rest + [best[0]]
     return others, one(others, max_nfev)
+
+
+def _prescribed_fit(recs, others, g, start, fixed, max_nfev):
+    """Fit of a, b, s (and the other effects' parameters) on the whole curve with the elements of ``g``
+    broken at the middle of their drops (:class:`panto_mj.identify.rupture.prescribed.PrescribedBreaks`:
+    χ² smooth in the parameters, since no event crosses a sample)."""
+    from functools import partial
+
+    from ...model.effects.compose import compose
+    lat = recs[0].lattice
+    events = []
+    for d in g.per_drop:
+        if d["elements"]:
+            ix = [x["index"] for x in d["elements"]]
+            piv = [int(lat.pivots[i]) for i in ix] if g.target == "pivot" else []
+            events.append((0.5 * (d["u_before_mm"] + d["u_after_mm"]), piv, [] if g.target == "pivot" else ix))
+    umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
+    spec = ModelSpec(lat, u_max=umax, effects=compose(others), fixed=dict(fixed or {}))
+    names = {p.name for p in spec.free_params}
+    return fit(recs, spec, start={k: v for k, v in start.items() if k in names}, max_nfev=max_nfev,
+               forward=partial(PrescribedBreaks, events=events, max_points=40))
 
 
 def _fit_through(recs, effects, start, max_nfev, fixed=None):
@@ -596,6 +664,13 @@ def rupture_task_fit(task) -> dict:
                 raise ValueError("with the other effect no break pays for itself at any drop")
             info = {**r.info, "drops": g.per_drop, "intact_fit": dict(theta), "stderr_per_element": g.se,
                     **counts(g.per_drop)}
+            whole = _prescribed_fit(task.recs, others, g, {**start, **theta}, task.fixed, PRESCRIBED_NFEV)
+            theta = dict(whole.params)
+            g = _Greedy(rec, drops, theta, _cov(intact), r.target, r.criterion, other, others=others,
+                        fixed=g.per_drop)
+            for k, d in enumerate(drops):
+                g.step(k, d)
+            info = {**info, "drops": g.per_drop, "stderr_per_element": g.se, "parameters_used": dict(theta)}
             eff = FoundRupture(r.target, r.criterion, g.elements, g.values, info)
             res = _fit_through(task.recs, others + [eff], theta, JOINT_RUPTURE_NFEV, task.fixed)
         res.log = []
