@@ -254,11 +254,11 @@ def test_two_pivot_cascade_is_one_event_with_an_upper_bound_and_the_model_reprod
     t_first = path.events[0].elements[0]["threshold"]
     assert abs(first["threshold"] - t_first) <= 3 * first["stderr"]
     assert second["bound"] == "upper" and second["upper_bound"] == second["threshold"]
-    # the truth of the later element is below its bound (the bound is tight: within 10 %)
-    t_second = true[second["element"]["node"]] if first["element"]["node"] == path.events[0].elements[0]["node"] \
-        else max(true.values())
-    assert t_second <= second["upper_bound"] + 2 * second["stderr"]
-    assert second["upper_bound"] < 1.1 * t_second
+    # the order inside the event is not identified (mirror pivots): whichever is named second, its true
+    # threshold is below the bound, and the bound is tight (within 10 % of the larger true threshold)
+    assert true[second["element"]["node"]] <= second["upper_bound"] + 2 * second["stderr"]
+    assert second["upper_bound"] < 1.1 * max(true.values())
+    assert {e["node"] for e in d["equally_plausible"]} >= set(true)
     assert d["rejected_next"] is not None and d["rejected_next"]["evidence_D"] >= -20
     # the improved model breaks both in one event, at the recorded drop
     res = out["res"]

@@ -11,11 +11,13 @@ links on axial strain, –):
 3. **Drop by drop** (greedy, in order): the model as broken so far is
    followed to the sample before the drop; every intact element's criterion
    is evaluated there (c_b) and at the sample after (c_a, same broken set).
-   The candidates are the elements within ``CAND_WITHIN`` (15 %) of the
-   largest c_a, or within ``CAND_WITHIN_XY`` (50 %) when positions are
-   recorded (the element that broke may be a weak one well below the most
-   loaded: a Weibull modulus of 10 puts the weakest of 30 elements near 0.7
-   of the median; the positions can tell it, the force alone cannot).  Each
+   The candidates are the elements within ``CAND_WITHIN_XY`` (50 %) of the
+   largest c_a when positions are recorded (the element that broke may be a
+   weak one well below the most loaded: a Weibull modulus of 10 puts the
+   weakest of 30 elements near 0.7 of the median, and the tracked nodes can
+   tell it), within ``CAND_WITHIN`` (15 %) on force alone (on a force-only
+   12×2 sawtooth 50 % let near-equivalent elements in and broke 8 elements
+   for 6; force cannot tell a weak element from a more loaded one).  Each
    candidate is broken in turn at the sample after the drop and the sheet
    followed over the samples up to the next drop (≤ ``WINDOW`` samples);
    its χ² there — the drop itself and every later sample of the window,
@@ -237,9 +239,9 @@ class _Greedy:
     def _rank(self, model, M, q, lam_a, c_now, exclude, piv, links, idx, ref, hist=None):
         """Candidates broken in turn: ({element: window χ²}, {element: state}, number of candidates).
 
-        Candidates: the elements whose criterion is within ``CAND_WITHIN`` (force only) or
-        ``CAND_WITHIN_XY`` (positions recorded: the element that broke need not be the most loaded one,
-        and the positions can tell) of the largest now, at most ``MAX_CANDIDATES``; more than ``SCREEN``
+        Candidates: the admissible elements whose criterion is within ``CAND_WITHIN`` (force only) or
+        ``CAND_WITHIN_XY`` (positions recorded: the element that broke need not be the most loaded one, and
+        the positions can tell) of the largest now, at most ``MAX_CANDIDATES``; more than ``SCREEN``
         are first ranked on the ``SCREEN_SAMPLES`` samples after the drop, the best ``SCREEN`` (and their
         exact ties: mirror images) ranked on the whole window."""
         c = c_now.copy()
