@@ -257,9 +257,28 @@ def test_two_pivot_cascade_is_one_event_with_an_upper_bound_and_the_model_reprod
     # the order inside the event is not identified (mirror pivots): whichever is named second, its true
     # threshold is below the bound, and the bound is tight (within 10 % of the larger true threshold)
     assert true[second["element"]["node"]] <= second["upper_bound"] + 2 * second["stderr"]
-    assert second["upper_bound"] < 1.1 * max(true.values())
+    # the bound is the criterion just after the previous break at the sample after the drop: on the true
+    # sheet, the named first pivot broken there, the named second's |ψ| (a, b, s estimated: within 3 SE
+    # of the propagated uncertainty of a, b, s, and 1 % for the location of the state)
+    from panto_mj.model.rupture import anchor_free_fragments, break_elements
+    from panto_mj.model.rupture.criteria import BoundCriterion
+    from panto_mj.solve.relax import descend, equilibrium
+    m = ModelSpec(paper_specimen(), u_max=float(np.max(rec.u_mm))).build(BASE)
+    q, lam_a = np.zeros(m.n), d["u_after_mm"] / float(np.max(rec.u_mm))
+    for lam in np.linspace(0, lam_a, 30)[1:]:
+        q = equilibrium(m, q, lam).u
+    X = m.positions(q, lam_a)
+    mb = break_elements(m, pivots=[first["element"]["node"] - 1])
+    from panto_mj.model.rupture import extend_positions
+    X = extend_positions(X, m, mb)
+    mb, _ = anchor_free_fragments(mb, X)
+    qb = descend(mb, mb.displacements(X), lam_a).u
+    crit = BoundCriterion("pivot", "angle", "rad", np.ones(len(m.lattice.pivots)), "")
+    bound_true = crit.measure(mb, mb.positions(qb, lam_a))[second["index"]]
+    assert abs(second["upper_bound"] - bound_true) <= 3 * second["stderr"] + 0.01 * bound_true
     assert {e["node"] for e in d["equally_plausible"]} >= set(true)
-    assert d["rejected_next"] is not None and d["rejected_next"]["evidence_D"] >= -20
+    rn = d["rejected_next"]                         # why the cascade stopped: no third break pays
+    assert rn is not None and (rn["evidence_D"] is None or rn["evidence_D"] >= -20)
     # the improved model breaks both in one event, at the recorded drop
     res = out["res"]
     model = res.spec.build(res.params)

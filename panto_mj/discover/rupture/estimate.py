@@ -94,7 +94,7 @@ from ...identify.rupture.prescribed import PrescribedBreaks
 from ...model.params import ModelSpec
 from ...model.rupture import anchor_free_fragments, break_elements, extend_positions
 from ...model.rupture.criteria import BoundCriterion
-from ...solve.relax import equilibrium
+from ...solve.relax import descend, equilibrium
 from ...solve.rupture.path import RuptureOptions, solve_rupture_path
 from ...solve.solvers import Status
 from .drops import K_DROP, detect_drops
@@ -158,7 +158,7 @@ def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
     nodes = np.array(rec.tracked_nodes, int) - 1 if rec.xy is not None else np.array([], int)
     b, Rb, Xb = ref
     chi, opts = 0.0, OPTS
-    r = equilibrium(M, q, lam0, opts)
+    r = descend(M, q, lam0, opts)          # just broken: settled by energy descent, as the rupture path does
     q = r.u
     for i in idx:
         lam = float(rec.u_mm[i]) / u_max
@@ -346,7 +346,7 @@ class _Greedy:
                 piv = piv + [int(self.lat.pivots[best])]
             else:
                 links = links + [best]
-            qa = equilibrium(M, q0, lam_a, OPTS).u
+            qa = descend(M, q0, lam_a, OPTS).u    # settled as the rupture path settles a break
         if els:
             self._place_cascade(els, lam_b, lam_a)
         for x in els:
