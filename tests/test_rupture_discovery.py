@@ -217,7 +217,7 @@ def _nodes(drop):
 
 
 def test_counts_and_cascade_bounds_in_the_report():
-    from panto_mj.discover.rupture.estimate import counts
+    from panto_mj.discover.rupture.greedy import counts
     from panto_mj.discover.rupture.report import rupture_report
     lat = paper_specimen()
     el = lambda i: {"kind": "pivot", "index": i, "node": int(lat.pivots[i]) + 1, "nodes": [], "segment": None}

@@ -2,7 +2,7 @@
 
 ``drops`` (:func:`detect_drops`: the signature of a break in a recording),
 ``effect`` (:class:`FoundRupture`: named elements with their own thresholds,
-a per-element rupture modifier), ``estimate`` (the candidates
+a per-element rupture modifier), ``greedy`` (drop by drop: candidates, evidence, cascades, bounds), ``estimate`` (the candidates
 ``pivot_rupture``/``fiber_rupture`` of a diagnosis: drop by drop, cascades,
 bounds, the whole-curve fit) and ``report`` (the ``rupture`` block of a
 diagnosis report).
