@@ -2,10 +2,11 @@
 
 ``drops`` (:func:`detect_drops`: the signature of a break in a recording),
 ``effect`` (:class:`FoundRupture`: named elements with their own thresholds,
-a per-element rupture modifier), ``greedy`` (drop by drop: candidates, evidence, cascades, bounds), ``estimate`` (the candidates
-``pivot_rupture``/``fiber_rupture`` of a diagnosis: drop by drop, cascades,
-bounds, the whole-curve fit) and ``report`` (the ``rupture`` block of a
-diagnosis report).
+a per-element rupture modifier), ``greedy`` (drop by drop: candidates,
+evidence per break, cascades, bounds), ``estimate`` (the candidates
+``pivot_rupture``/``fiber_rupture`` of a diagnosis: intact fit, passes,
+the whole-curve fit) and ``report`` (the ``rupture`` block of a diagnosis
+report).  How a sawtooth is read: docs/guide/rupture.md.
 """
 from .drops import K_DROP, Drop, detect_drops, drop_statistics
 from .effect import NEVER, RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
