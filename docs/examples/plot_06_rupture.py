@@ -4,7 +4,7 @@ Rupture: a sawtooth through breaking pivots
 
 Rupture is a model modifier (:func:`panto_mj.model.rupture.with_rupture`): a pivot breaks when the
 magnitude of its shear angle ψ (rad) or torque reaches its threshold, a link at an axial strain or
-force; thresholds are uniform, per element or drawn from a Weibull law with a seed. :func:`panto_mj.solve.rupture_path.solve_rupture_path`
+force; thresholds are uniform, per element or drawn from a Weibull law with a seed. :func:`panto_mj.solve.rupture.path.solve_rupture_path`
 follows the path in displacement control and locates every break in u to a tolerance.
 """
 import matplotlib.pyplot as plt
@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 from panto_mj.model import build_model
 from panto_mj.model.lattice import paper_specimen
 from panto_mj.model.rupture import FiberRupture, PivotRupture, with_rupture
-from panto_mj.solve.rupture_path import solve_rupture_path
+from panto_mj.solve.rupture.path import solve_rupture_path
 from panto_mj.viz.sawtooth import broken_lattice, sawtooth
 
 lat = paper_specimen()
