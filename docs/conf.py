@@ -17,6 +17,9 @@ sys.path.insert(0, str(ROOT))                    # document this checkout's pant
 sys.path.insert(0, str(HERE))                    # _cli_help
 os.environ.setdefault("MUJOCO_GL", "egl")        # offscreen rendering in the gallery
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+# PyOpenGL (imported by the offscreen renderer) logs at INFO that its optional accelerator is absent
+import logging  # noqa: E402
+logging.getLogger("OpenGL").setLevel(logging.WARNING)
 
 import panto_mj  # noqa: E402
 
