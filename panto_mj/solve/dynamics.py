@@ -66,7 +66,8 @@ from ..model.motion import Motion
 from .dynamic_system import _Ev, _System, _factor
 from .solvers import NewtonOptions, Status, newton
 
-__all__ = ["DynStatus", "DynamicStep", "DynamicResult", "solve_dynamic", "DynamicError"]
+__all__ = ["DynStatus", "DynamicStep", "DynamicResult", "solve_dynamic", "DynamicError", "energy_balance",
+           "write_columns"]
 
 
 class DynamicError(RuntimeError):
@@ -130,7 +131,7 @@ class DynamicResult:
     @property
     def balance(self) -> np.ndarray:
         """W − ΔT − ΔV − D (N·mm), changes from the first row: zero up to the integration error."""
-        return self.work - (self.kinetic - self.kinetic[0]) - (self.stored - self.stored[0]) - self.dissipated
+        return energy_balance(self.work, self.kinetic, self.stored, self.dissipated)
 
     @property
     def ok(self) -> bool:
@@ -149,11 +150,21 @@ class DynamicResult:
                 "balance_Nmm": self.balance[:n]}
 
     def write_csv(self, path) -> None:
-        cols = self.columns()
-        with open(path, "w") as fh:
-            fh.write(",".join(cols) + "\n")
-            for row in zip(*cols.values()):
-                fh.write(",".join(f"{v:.10g}" for v in row) + "\n")
+        write_columns(path, self.columns())
+
+
+def energy_balance(work, kinetic, stored, dissipated) -> np.ndarray:
+    """W − (T − T₀) − (V − V₀) − D, N·mm (T₀, V₀ the first row's): zero up to the integration error."""
+    kinetic, stored = np.asarray(kinetic), np.asarray(stored)
+    return np.asarray(work) - (kinetic - kinetic[0]) - (stored - stored[0]) - np.asarray(dissipated)
+
+
+def write_columns(path, cols: dict) -> None:
+    """Write equal-length columns (name → array) as a CSV with a header row, 10 significant digits."""
+    with open(path, "w") as fh:
+        fh.write(",".join(cols) + "\n")
+        for row in zip(*cols.values()):
+            fh.write(",".join(f"{v:.10g}" for v in row) + "\n")
 
 
 def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int = 1,

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..solve.dynamics import energy_balance, write_columns
 from .read import Twin
 
 __all__ = ["DynTwinStatus", "DynTwinResult"]
@@ -46,7 +47,7 @@ class DynTwinResult:
     @property
     def balance(self) -> np.ndarray:
         """W − (T − T₀) − (V − V₀) − D, N·mm: zero up to the integration error (T₀, V₀ the start's energies)."""
-        return self.work - (self.kinetic - self.kinetic[0]) - (self.stored - self.stored[0]) - self.dissipated
+        return energy_balance(self.work, self.kinetic, self.stored, self.dissipated)
 
     @property
     def ok(self) -> bool:
@@ -59,11 +60,7 @@ class DynTwinResult:
                 "balance_Nmm": self.balance}
 
     def write_csv(self, path) -> None:
-        cols = self.columns()
-        with open(path, "w") as fh:
-            fh.write(",".join(cols) + "\n")
-            for row in zip(*cols.values()):
-                fh.write(",".join(f"{v:.10g}" for v in row) + "\n")
+        write_columns(path, self.columns())
 
     def to_recording(self, description: str = ""):
         """A :class:`panto_mj.io.recording.Recording` with ``t_s``, ``specimen.mass`` and the energy columns."""
