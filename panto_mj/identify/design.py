@@ -261,7 +261,7 @@ def plan(candidate_list, *, fit_json: dict | None = None, result=None, criterion
     executor, jobs
         Where the per-(specimen, test) sensitivity tasks run (:func:`panto_mj.parallel.get_executor`).
     """
-    from ..parallel import Executor, get_executor
+    from ..parallel import map_tasks
     t0 = time.perf_counter()
     if criterion not in CRITERIA:
         raise InputError(f"criterion {criterion!r}: use 'D' (determinant) or 'A' (sum of relative variances)")
@@ -288,13 +288,7 @@ def plan(candidate_list, *, fit_json: dict | None = None, result=None, criterion
         tasks.append({"candidate": c, "spec": spec, "fixed": {k: (v * ratio if k in ("a", "b") else v)
                                                               for k, v in spec.fixed.items()},
                       "theta": th, "names": names, "log": log})
-    own = not isinstance(executor, Executor)
-    ex = get_executor(executor, jobs if jobs is not None else min(len(tasks), _cpus())) if own else executor
-    try:
-        outs = ex.map(_group_task, tasks, progress=progress)
-    finally:
-        if own:
-            ex.close()
+    outs, where = map_tasks(_group_task, tasks, executor, jobs, progress)
     sens = dict(zip(groups, outs))
     x = np.array([np.log(params[n]) if lg else params[n] for n, lg in zip(names, log)])
     cov0, sd0, rel0, ld0 = _cov_stats(info_now, [params[n] for n in names], log)
@@ -337,7 +331,7 @@ def plan(candidate_list, *, fit_json: dict | None = None, result=None, criterion
         r["rank"] = i
     units = {n: fit_json.get("units", {}).get(n, "") for n in names}
     return PlanResult(criterion, names, units, {n: params[n] for n in names}, cur, ranked, skipped,
-                      time.perf_counter() - t0, len(tasks), ex.describe(), info_now)
+                      time.perf_counter() - t0, len(tasks), where, info_now)
 
 
 def _to_units(sd, v, lg):
@@ -347,11 +341,6 @@ def _to_units(sd, v, lg):
 def _interval(x, sd, lg, z):
     lo, hi = x - z * sd, x + z * sd
     return [float(np.exp(lo)), float(np.exp(hi))] if lg else [float(lo), float(hi)]
-
-
-def _cpus() -> int:
-    import os
-    return max(1, os.cpu_count() or 1)
 
 
 # ------------------------------------------------------------------------------------------ validation

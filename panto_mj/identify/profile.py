@@ -386,7 +386,7 @@ def profile_intervals(recordings, result, *, forward=Forward, names=None, execut
     -------
     ProfileResult; its ``intervals()`` is the ``fit.json`` ``intervals`` object.
     """
-    from ..parallel import Executor, get_executor
+    from ..parallel import map_tasks
     t0 = time.perf_counter()
     recs = list(recordings)
     if result.jacobian is None or not result.channel_sigma:
@@ -418,13 +418,7 @@ def profile_intervals(recordings, result, *, forward=Forward, names=None, execut
                           "sigmas": list(result.channel_sigma), "i": i, "side": side, "x": x.tolist(),
                           "chi2_min": float(result.chi2), "scale": float(scale), "thresholds": thr,
                           "se_x": se_x, "slope": slope.tolist()})
-    own = not isinstance(executor, Executor)
-    ex = get_executor(executor, jobs if jobs is not None else min(len(tasks), _cpus())) if own else executor
-    try:
-        outs = ex.map(_side, tasks, progress=progress)
-    finally:
-        if own:
-            ex.close()
+    outs, where = map_tasks(_side, tasks, executor, jobs, progress)
     # the lowest χ² seen (a profile may find the fit stopped short of the minimum)
     lowest = min([0.0] + [d for o in outs for _, d, _ in o["points"]])
     shift = -lowest if lowest < -1e-6 * max(1.0, result.chi2 / scale) else 0.0
@@ -457,7 +451,7 @@ def profile_intervals(recordings, result, *, forward=Forward, names=None, execut
         profiles[nm] = Profile(nm, pspec.unit, pspec.log, float(result.params[nm]), (pspec.lower, pspec.upper),
                                values, delta, others, interval, status, n_min, secs)
     return ProfileResult(profiles, thr, "F" if result.sigma_estimated else "chi2", bool(result.sigma_estimated),
-                         float(result.chi2), int(n), time.perf_counter() - t0, ex.describe(),
+                         float(result.chi2), int(n), time.perf_counter() - t0, where,
                          lower_minimum=(result.chi2 + lowest * scale) if shift else None,
                          numerical_warnings=dict(nw.counts))
 
@@ -465,8 +459,3 @@ def profile_intervals(recordings, result, *, forward=Forward, names=None, execut
 def attach_intervals(result, prof: ProfileResult) -> None:
     """Put a profile's intervals on a FitResult (``result.intervals``, written to fit.json)."""
     result.intervals = prof.intervals()
-
-
-def _cpus() -> int:
-    import os
-    return max(1, os.cpu_count() or 1)

@@ -5,7 +5,7 @@ Imports nothing of panto_mj but :mod:`panto_mj.errors`, so every layer above
 uses the same executor.  ``executor``: :func:`get_executor`,
 :class:`LocalExecutor`, :class:`DaskExecutor`; ``progress``: a progress line.
 """
-from .executor import DaskExecutor, Executor, ExecutorError, LocalExecutor, get_executor
+from .executor import DaskExecutor, Executor, ExecutorError, LocalExecutor, get_executor, map_tasks
 from .progress import ProgressLine
 
-__all__ = ["Executor", "LocalExecutor", "DaskExecutor", "get_executor", "ExecutorError", "ProgressLine"]
+__all__ = ["Executor", "LocalExecutor", "DaskExecutor", "get_executor", "map_tasks", "ExecutorError", "ProgressLine"]

@@ -29,7 +29,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from ..errors import InputError
 from .lifetime import stop_workers, worker_init
 
-__all__ = ["Executor", "LocalExecutor", "DaskExecutor", "get_executor", "ExecutorError", "ENV"]
+__all__ = ["Executor", "LocalExecutor", "DaskExecutor", "get_executor", "map_tasks", "ExecutorError", "ENV"]
 
 ENV = "DASK_SCHEDULER_ADDRESS"
 
@@ -172,3 +172,19 @@ def get_executor(scheduler=None, jobs: int | None = None) -> Executor:
     if scheduler is None or (isinstance(scheduler, str) and scheduler.strip().lower() == "local"):
         return LocalExecutor(jobs)
     return DaskExecutor(scheduler)
+
+
+def map_tasks(fn, tasks, executor=None, jobs: int | None = None, progress=None) -> tuple[list, str]:
+    """``fn`` over ``tasks`` on ``executor``: (results in task order, the executor's description).
+
+    An :class:`Executor` is used as given and left open; anything else (a scheduler address, None) is
+    passed to :func:`get_executor` with ``jobs`` local processes (default: one per task, at most one per
+    core) and the executor made for the call is closed after it.
+    """
+    if isinstance(executor, Executor):
+        return executor.map(fn, tasks, progress=progress), executor.describe()
+    ex = get_executor(executor, jobs if jobs is not None else min(len(tasks), os.cpu_count() or 1))
+    try:
+        return ex.map(fn, tasks, progress=progress), ex.describe()
+    finally:
+        ex.close()
