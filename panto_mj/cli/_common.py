@@ -43,6 +43,11 @@ def test_from_args(args) -> LoadCase:
     return LoadCase(args.test, args.node, args.direction, args.misalignment)
 
 
+def add_bending_arg(p, help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²"):
+    """``--bending {cosine,quadratic}``: the base bending law of the model."""
+    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine", help=help)
+
+
 def add_stiffness_args(p, required=False):
     g = p.add_argument_group("stiffnesses")
     g.add_argument("--a", type=float, default=None if required else 6.5, required=required,

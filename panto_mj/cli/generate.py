@@ -5,7 +5,7 @@ from pathlib import Path
 
 from ._common import UserError
 from ..model.lattice import Lattice
-from ._common import add_lattice_args, add_stiffness_args, add_test_args, test_from_args
+from ._common import add_bending_arg, add_lattice_args, add_stiffness_args, add_test_args, test_from_args
 from ._dynamic_twin import add_mass_args, dynamic_from_args
 
 # panto_mj.twin imports MuJoCo: load it only when the command runs, so that the
@@ -26,9 +26,8 @@ def add_arguments(p):
     add_stiffness_args(p, required=True)
     add_test_args(p)
     p.add_argument("--u-max", type=float, default=12.0, help="grip travel at λ = 1, mm (default 12)")
-    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
-                   help="bending law: b(1+cos β) of Eq. 1 (default; carried to x⁴ by MuJoCo's "
-                        "polynomial stiffness) or ½bδ² (exact)")
+    add_bending_arg(p, help="bending law: b(1+cos β) of Eq. 1 (default; carried to x⁴ by MuJoCo's "
+                            "polynomial stiffness) or ½bδ² (exact)")
     p.add_argument("--layout", choices=LAYOUTS, default="star",
                    help="kinematic trees: star (one per main node, default: fastest), fiber (one per "
                         "fiber), forest (one per segment), layers (star, one tree per fiber layer at "

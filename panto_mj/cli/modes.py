@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._common import (UserError, add_lattice_args, add_stiffness_args, add_test_args, dump_json, lattice_from_args,
-                      print_table, test_from_args)
+from ._common import (UserError, add_bending_arg, add_lattice_args, add_stiffness_args, add_test_args, dump_json,
+                      lattice_from_args, print_table, test_from_args)
 from ._dynamic import add_mass_args, damping_from_args, inertia_from_args
 
 NAME = "modes"
@@ -17,8 +17,7 @@ def add_arguments(p):
     add_lattice_args(p)
     add_test_args(p)
     add_mass_args(p)
-    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
-                   help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
+    add_bending_arg(p)
     p.add_argument("--at-u", type=float, default=0.0,
                    help="grip travel of the equilibrium the modes are taken at, mm (default 0: at rest)")
     p.add_argument("--count", type=int, default=10, help="number of modes (default 10)")

@@ -4,8 +4,8 @@ from __future__ import annotations
 from ._common import UserError
 from ..model.assembly import build_model
 from ..solve.reference import solve_path
-from ._common import (add_lattice_args, add_path_args, add_rupture_args, add_stiffness_args, add_test_args,
-                      lattice_from_args, print_table, rupture_criteria_from_args, test_from_args)
+from ._common import (add_bending_arg, add_lattice_args, add_path_args, add_rupture_args, add_stiffness_args,
+                      add_test_args, lattice_from_args, print_table, rupture_criteria_from_args, test_from_args)
 
 NAME = "reference"
 HELP = "solve the reference Piola-Hencky model along a test's path (Riks or Newton)"
@@ -18,8 +18,7 @@ def add_arguments(p):
     add_path_args(p)
     add_test_args(p)
     add_rupture_args(p)
-    p.add_argument("--bending", choices=["cosine", "quadratic"], default="cosine",
-                   help="bending law: b(1+cos β) of Eq. 1 (default) or ½bδ²")
+    add_bending_arg(p)
     p.add_argument("--out", required=True, help="CSV to write (lam,u_mm,R_N,Ea_Nmm,Eb_Nmm,Es_Nmm); with "
                                                 "rupture also NAME.events.csv and NAME.events.json")
     p.add_argument("--plot", help="PNG of R-λ and the energy split (with rupture: the sawtooth R-u, events marked, "
