@@ -164,13 +164,15 @@ def test_the_anderson_normal_equations_match_least_squares():
 
 
 def test_the_geometric_armature_cuts_steps_and_keeps_the_equilibrium():
-    """α = 30° bias extension on the specimen: with the geometric armature (SimOptions.geometric_armature)
-    fewer MuJoCo steps (127 without, 98 with, measured), the same equilibria (both within 1e-4 of the
-    reference, within 2e-6 of max R of each other)."""
+    """α = 30° bias extension on the specimen, Anderson mixing alone (no model correction): with the
+    geometric armature (SimOptions.geometric_armature) fewer MuJoCo steps (151 without, 112 with,
+    measured), the same equilibria (both within 1e-4 of the reference, within 2e-6 of max R of each
+    other).  With the model correction (the default) it is not needed: 28 steps without, 99 with."""
     model = build_model(Lattice(6, 1, 13.0, 4, fiber_angle_deg=30.0), BEST, u_max=12.0)
     ref = solve_path(model, 20, "newton")
     xml = to_xml(model_to_spec(model))
-    off, on = (simulate(read_twin(xml), SimOptions(points=20, geometric_armature=g)) for g in (False, True))
+    off, on = (simulate(read_twin(xml), SimOptions(points=20, geometric_armature=g, model_correction=False))
+               for g in (False, True))
     assert on.ok and off.ok
     for sim in (on, off):
         assert max(_errors(ref, sim, 12.0)) <= 1e-4
@@ -207,3 +209,22 @@ def test_robustness_matrix(lattice):
             assert r["settled"] or (test == "compression" and r["unstable_at_mm"] is not None), where
             assert r["R_err"] <= 1e-4 and r["X_err"] <= 1e-4, where
             assert r["steps_median"] <= 50, where
+
+
+def test_the_model_correction_cuts_steps_and_keeps_the_equilibrium():
+    """α = 30° bias extension on the specimen: starting each point on the equilibrium of the model the twin
+    describes (SimOptions.model_correction, the default) takes a fifth of the MuJoCo steps (151 without,
+    28 with, measured), most points settle on their first step, and the equilibria are MuJoCo's: both runs
+    within 1e-4 of the reference and within 2e-6 of max R of each other, every connect closed to ≤ 1e-6 mm."""
+    model = build_model(Lattice(6, 1, 13.0, 4, fiber_angle_deg=30.0), BEST, u_max=12.0)
+    ref = solve_path(model, 20, "newton")
+    xml = to_xml(model_to_spec(model))
+    off, on = (simulate(read_twin(xml), SimOptions(points=20, model_correction=c)) for c in (False, True))
+    assert on.ok and off.ok
+    for sim in (on, off):
+        assert max(_errors(ref, sim, 12.0)) <= 1e-4
+        assert max(p.gap_mm for p in sim.log) <= 1e-6
+    assert np.max(np.abs(on.R - off.R)) <= 2e-6 * np.max(np.abs(ref.R))
+    assert on.steps < 0.4 * off.steps
+    assert sum(p.steps == 1 for p in on.log) >= 10
+    assert any(p.corrected for p in on.log) and not any(p.corrected for p in off.log)

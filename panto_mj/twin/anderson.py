@@ -90,7 +90,7 @@ class AdaptiveSettling:
             R_new = self.reaction() if finite else np.nan
             grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
             tol = (o.tol_N + o.tol_rel * abs(R_new if finite else 0.0)) if tol_N is None else tol_N
-            if finite and res <= tol and grip_ok and n >= o.min_steps:
+            if finite and res <= tol and grip_ok and n >= o.min_steps and self._gap_ok(tol):
                 if o.anchor_correction:
                     self._correct_anchors()
                 if pairs is not None:
@@ -163,6 +163,26 @@ class AdaptiveSettling:
         self._restore_best(best_z, None)
         self._last_relax = cap
         return Relaxation("max_steps", cap, best, res_first, tau0, self.tau, restarts, mixed)
+
+    def _gap_ok(self, tol_N) -> bool:
+        """Whether the connects' physical gaps at the state the last step started from are within the
+        tolerance: max gap × the stiffest axial spring (N/mm) ≤ ``tol_N``.
+
+        The force residual alone does not see a gap: a state whose moved anchors are not yet those of its
+        own connect forces balances with the copies of a pivot apart, an equilibrium of a sheet whose
+        pins have play.  A start moved onto the model's equilibrium (``SimOptions.model_correction``)
+        can settle on its first step with the extrapolated anchors: measured on 20×3 bias extension at
+        tol_N = 1e-8 N, gaps up to 2.2e-8 mm and the reference model's residual at the twin's state
+        2.6e-7 N without this test (the axial stiffness 6.5 N/mm × 2e-8 mm), against 3.9e-9 mm and
+        1.1e-8 N with it or without the correction."""
+        if not len(self.C):
+            return True
+        k = getattr(self, "_k_gap", None)
+        if k is None:
+            sl = self.m.jnt_type == mujoco.mjtJoint.mjJNT_SLIDE
+            k = self._k_gap = float(np.max(self.m.jnt_stiffness[sl], initial=0.0)) or 1.0
+        g = self.gaps()
+        return bool(k * float(np.max(np.abs(g[:, :2]))) <= tol_N)
 
     def _geometric_armature(self):
         """Armature h²·T·ℓ on the hinge of every link in tension T (N; ℓ its length, mm) at the current state,

@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import math
 
+import mujoco
 import numpy as np
 
-from .read import qpos_from_positions, twin_test
+from .read import PositionMap, qpos_from_positions, twin_test
 
 __all__ = ["Predicting"]
 
@@ -64,15 +65,95 @@ class Predicting:
         (``linear``; see :func:`_linear_guess`) or, failing that, the affine stretch along the test's
         travel.  Returns dq/dλ at rest (qpos per unit λ) from the linear response, else None."""
         u = lam * self.u_max
-        guess = _linear_guess(self.tw, u) if linear else None
+        nc = self._corrector() if linear and self.opt.model_correction else None
+        if nc:
+            guess = _linear_guess(self.tw, u, nc)
+        else:
+            guess = _linear_guess(self.tw, u) if linear else None
         tangent_ok = guess is not None
         if not tangent_ok:
             guess = _affine_guess(self.tw.lattice, u, twin_test(self.tw))
-        self.d.qpos[:] = qpos_from_positions(self.tw, guess)
+        self.d.qpos[:] = nc["map"](guess) if nc else qpos_from_positions(self.tw, guess)
         return self.d.qpos / lam if tangent_ok and lam != 0 else None
 
+    def _corrector(self):
+        """The model the twin describes, its position map and a factorisation of its tangent (built once;
+        False when the twin describes no model :meth:`correct` can use)."""
+        nc = getattr(self, "_newton", None)
+        if nc is None:
+            from .describe import twin_to_model
+            try:
+                model, _ = twin_to_model(self.tw)
+                if model.u_max != self.u_max:
+                    model = model.replace(u_max=self.u_max)
+                nc = {"model": model, "map": PositionMap(self.tw, self.d), "solve": None, "factors": 0}
+            except (KeyError, TypeError, ValueError, ArithmeticError, IndexError):
+                nc = False
+            self._newton = nc
+        return nc
 
-def _linear_guess(tw, u_mm):
+    def correct(self, lam, tol_N: float, skip_below_N: float = 0.0):
+        """Move the predicted state onto the equilibrium at ``lam`` of the model the twin describes
+        (``SimOptions.model_correction``); returns that model's residual at the predicted state (N),
+        see below.
+
+        The model is :func:`panto_mj.twin.describe.twin_to_model` of the twin (lattice, per-element
+        stiffnesses and laws; the cosine law exact, as the driver's exact forces make the twin's), built
+        once.  From the points of the predicted state (q = their displacements) modified-Newton
+        corrections q ← q − K⁻¹s(q), K a factorisation of that model's tangent kept from point to point
+        and renewed (once a point) at the best q when a correction gains less than 3× (at most 8), until
+        the model's residual is at most ``tol_N`` (N); then the twin is put on those points
+        (:class:`~panto_mj.twin.read.PositionMap`).  The connect anchors, R and velocities stay as the
+        predictor set them.  A correction that does not reduce the model's residual is not applied, nor
+        one from a state whose model residual is at most ``skip_below_N`` (N): returns (residual N,
+        applied), residual None when the twin describes no model this can use."""
+        nc = self._corrector()
+        if nc is False:
+            return None, False
+        from ..solve.solvers import factorize
+        try:
+            model = nc["model"]
+            mujoco.mj_kinematics(self.m, self.d)
+            q = model.displacements(self.tw.positions(self.d))
+            ev = model.evaluate(q, lam, hessian=nc["solve"] is None)
+            s0 = float(np.abs(ev.s).max())
+            if not np.isfinite(s0):
+                return None, False
+            if s0 <= skip_below_N:
+                return s0, False
+            q_best, s_best, fresh = q, s0, False
+            for _ in range(8):
+                if s_best <= tol_N:
+                    break
+                if nc["solve"] is None:
+                    if ev.K is None:
+                        ev = model.evaluate(q_best, lam)
+                    nc["solve"], nc["factors"], fresh = factorize(ev.K), nc["factors"] + 1, True
+                    # kept for the stability check of this point (twin/stability.py): the SuperLU object
+                    nc["lu"], nc["K"], nc["lu_lam"] = getattr(nc["solve"], "__self__", None), ev.K, float(lam)
+                q = q_best - nc["solve"](ev.s)
+                ev_new = model.evaluate(q, lam, hessian=False)
+                s_new = float(np.abs(ev_new.s).max())
+                if not np.isfinite(s_new):
+                    break
+                gained = s_new <= s_best / 3
+                if s_new < s_best:
+                    q_best, s_best, ev = q, s_new, ev_new
+                if not gained:
+                    if fresh:
+                        break                     # a fresh tangent gains little: leave it there
+                    nc["solve"], ev = None, model.evaluate(q_best, lam)   # stale: renew at the best state
+        except (KeyError, TypeError, ValueError, ArithmeticError, IndexError, RuntimeError,
+                np.linalg.LinAlgError):
+            nc["solve"] = None
+            return None, False
+        if s_best < s0:
+            self.d.qpos[:] = nc["map"](model.positions(q_best, lam))
+            return s0, True
+        return s0, False
+
+
+def _linear_guess(tw, u_mm, nc=None):
     """Points of the linear response to the travel ``u_mm`` (mm) of the paper's model of the twin, or None.
 
     The model of the lattice, stiffnesses a, b, s, bending law and test in the
@@ -86,12 +167,18 @@ def _linear_guess(tw, u_mm):
     meta = tw.meta
     st = meta.get("stiffness") or {}
     try:
-        model = build_model(tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
-                            u_max=float(meta["u_max_mm"]), bending=meta.get("bending") or "cosine",
-                            test=twin_test(tw))
+        if nc:       # the corrector's model (the twin's own elements); its tangent at rest is kept
+            model = nc["model"]
+        else:
+            model = build_model(tw.lattice, Stiffness(st["a_N_per_mm"], st["b_Nmm"], st["s_Nmm"]),
+                                u_max=float(meta["u_max_mm"]), bending=meta.get("bending") or "cosine",
+                                test=twin_test(tw))
         lam = float(u_mm) / float(model.u_max)
         ev = model.evaluate(np.zeros(model.n), 0.0)
-        dq = -factorize(ev.K)(ev.dsdl) * lam           # the reference solver's symmetric-mode SuperLU
+        solve = factorize(ev.K)                        # the reference solver's symmetric-mode SuperLU
+        if nc:
+            nc["solve"], nc["factors"] = solve, nc["factors"] + 1
+        dq = -solve(ev.dsdl) * lam
     except (ValueError, ArithmeticError, RuntimeError, KeyError, TypeError, IndexError, np.linalg.LinAlgError):
         return None
     X = model.positions(dq, lam).reshape(-1, 2)

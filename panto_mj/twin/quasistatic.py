@@ -29,7 +29,7 @@ How it is made fast and exact (each measured on the shipped models):
   The regulariser R ∝ ``body_invweight0`` (MuJoCo's estimate of the inverse
   mass, huge for the tiny armature k·τ², which is why the error depended on
   τ), so the Simulator scales ``body_invweight0`` by
-  ``SimOptions.connect_compliance`` (default 1e-2) after every
+  ``SimOptions.connect_compliance`` (default 1e-4) after every
   ``mj_setConst``: the shift and the moment error fall by that factor.
 * The reaction R is read from the constraint force on the grip's slide dof
   (``−qfrc_constraint``), not from the actuator; the servo target is
@@ -95,6 +95,7 @@ import mujoco
 import numpy as np
 
 from .anderson import AdaptiveSettling, Relaxation, _gram_solve, _least_squares, _Secants  # noqa: F401
+from .damped import DampedSettling
 from .exact import Exact
 from .options import apply_dynamics, dof_stiffness, Dynamics
 from .predict import Predicting, _affine_guess, _linear_guess  # noqa: F401
@@ -121,7 +122,7 @@ def _step(m, d):
         raise
 
 
-class Simulator(AdaptiveSettling, Predicting):
+class Simulator(AdaptiveSettling, DampedSettling, Predicting):
     """A twin prepared for quasi-static stepping (dynamics retuned, anchors tracked).
 
     Parameters
@@ -253,55 +254,6 @@ class Simulator(AdaptiveSettling, Predicting):
             mujoco.mj_setConst(self.m, self._scratch)
             self.m.body_invweight0[:] *= self.opt.connect_compliance   # stiffer connects: see the module doc
 
-    def settle(self, u_mm: float, R_guess: float | None = None, max_steps: int | None = None,
-               stall: bool = True):
-        """Drive the grip to ``u_mm`` (mm) and step until settled.
-
-        The servo target is u + R/kp so the grip sits at u under the reaction R
-        (N; ``R_guess`` for the first step, then the latest measured).  Returns
-        (steps, residual N, outcome) with outcome 'settled', 'stalled' (no
-        progress: see ``SimOptions.stall_steps``), 'max_steps' or 'unstable'.
-        """
-        o, m, d = self.opt, self.m, self.d
-        res, ok_run, n = np.inf, 0, 0
-        hist = []
-        self.consistent = False
-        if R_guess is not None and np.isfinite(R_guess):
-            self.R = float(R_guess)
-        for n in range(1, (max_steps or o.max_steps) + 1):
-            pre = (d.qpos.copy(), d.qvel.copy(), m.eq_data[self.C, 3:6].copy(), d.time)
-            d.ctrl[self.tw.grip_act] = u_mm + self.R / self.kp
-            self.step()
-            res = self.residual()            # of the state this step started from
-            if not (np.isfinite(res) and np.isfinite(d.qpos).all()):
-                return n, np.inf, "unstable"
-            self.R = self.reaction()
-            grip_ok = abs(pre[0][self.grip_q] - m.qpos0[self.grip_q] - u_mm) <= o.grip_tol_mm
-            tol = o.tol_N + o.tol_rel * abs(self.R)
-            ok_run = ok_run + 1 if (res <= tol and grip_ok) else 0
-            if n >= o.min_steps and ok_run >= o.settle_steps and not o.keep_last:
-                # the state the step started from is settled, and everything MuJoCo
-                # computed in the step (positions, forces, tendon lengths) belongs to
-                # it: go back to it, no extra forward pass needed.  The state the step
-                # reached (one more step closer to equilibrium) is kept in self.post as
-                # a better base for extrapolating to the next points
-                if o.anchor_correction:
-                    self._correct_anchors()
-                self.post = (d.qpos.copy(), np.zeros(m.nv), m.eq_data[self.C, 3:6].copy(), self.R, d.time)
-                d.qpos[:], d.qvel[:], d.time = pre[0], pre[1], pre[3]
-                if len(self.C):
-                    m.eq_data[self.C, 3:6] = pre[2]
-                self.consistent = True
-                return n, res, "settled"
-            if n >= o.min_steps and ok_run >= o.settle_steps:
-                return n, res, "settled"
-            if o.anchor_correction:
-                self._correct_anchors()
-            hist.append(res)
-            if stall and n >= o.stall_steps and res > hist[-o.stall_steps] / o.stall_factor:
-                return n, res, "stalled"
-        return n, res, "max_steps"
-
     def save(self):
         """The state a point can be retried from (qpos, qvel, connect anchors, R, time)."""
         d, m = self.d, self.m
@@ -372,8 +324,16 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     t0 = time.perf_counter()
     adaptive = options.driver == "adaptive"
     checks = []                     # stability checks: (λ, lowest tangent eigenvalue N/mm, point index)
+    floor = 0.0                     # MuJoCo's residual at the last start moved onto the model's equilibrium, N
+    # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (a step costs about
+    # as much as one to three corrections, 6×1 to 20×3): the third point is started without it, and each
+    # point started without it decides for the next
+    use_correction = options.model_correction
+    need_prev = np.inf              # the tolerance the last stability check asked for, N
     for k, lam in enumerate(lams):
-        steps_k, outcome, rel = 0, None, None
+        steps_k, outcome, rel, corrected = 0, None, None, False
+        # near a bifurcation (see below) settle at once to half the tolerance the point before needed
+        tol_pt = max(0.5 * need_prev, 1e-12) if need_prev < options.tol_N else None
         while True:
             R_guess = None
             if options.predictor != "none" and len(hist) >= 2:
@@ -386,8 +346,18 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 tangent = sim.first_guess(lam, linear=options.predictor == "quadratic")
             else:
                 sim.restore(hist[-1][1])
+            if adaptive and options.model_correction and options.predictor != "none":
+                # onto the equilibrium of the twin's own model, unless the prediction is already closer
+                # to equilibrium than the last corrected start was (the extrapolated anchors' floor)
+                tol_c = tol_pt if tol_pt is not None else options.tol_N
+                if use_correction and k != 2:
+                    _, corrected = sim.correct(lam, 0.3 * tol_c, floor)
             if adaptive:
-                rel = sim.relax(lam * sim.u_max, R_guess, options.max_steps)
+                rel = sim.relax(lam * sim.u_max, R_guess, options.max_steps, tol_N=tol_pt)
+                if corrected:
+                    floor = rel.first_residual_N
+                elif options.model_correction and options.predictor != "none":
+                    use_correction = rel.steps > 3 or rel.outcome != "settled"
                 steps_k, res, outcome = rel.steps, rel.residual_N, rel.outcome
                 break
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
@@ -404,7 +374,8 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         if outcome == "settled" and steps_k <= options.relax_steps and sim.tau > options.tau_s * (1 + 1e-9):
             sim.set_tau(max(options.tau_s, sim.tau / 10))   # easy point: try lighter damping next
         extra = {} if rel is None else dict(outcome=rel.outcome, first_residual_N=rel.first_residual_N,
-                                             restarts=rel.restarts, mixed=rel.mixed, tau_start_s=rel.tau_start_s)
+                                             restarts=rel.restarts, mixed=rel.mixed, tau_start_s=rel.tau_start_s,
+                                             corrected=corrected)
         if outcome == "unstable":
             status, message = SimStatus.UNSTABLE, (
                 f"point {k + 1} (λ = {lam:g}): the state became non-finite after {steps_k} steps "
@@ -427,7 +398,8 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
             # near a bifurcation the position error is ≈ residual / λ_min: settle this point to a
             # tolerance that keeps it below 1e-5·|u_max| (the settled state is the start: a few steps)
             need = 1e-5 * abs(sim.u_max) * lam_min / 3 if lam_min is not None and lam_min > 0 else np.inf
-            if need < options.tol_N + options.tol_rel * abs(sim.R):
+            need_prev = need
+            if need < (tol_pt if tol_pt is not None else options.tol_N + options.tol_rel * abs(sim.R)):
                 rel2 = sim.relax(lam * sim.u_max, sim.R, options.max_steps, tol_N=max(need, 1e-12))
                 steps_k += rel2.steps
                 res = rel2.residual_N if rel2.outcome == "settled" else res

@@ -28,7 +28,7 @@ from ..model.loading import LoadCase
 from .cache import load_model
 from .options import _ang, _wrap, FORMAT, TEXT_NAME, _NAME, _HINGE, _SLIDE, MjcfError
 
-__all__ = ['Twin', 'read_twin', 'qpos_from_positions', 'energy_check']
+__all__ = ['Twin', 'read_twin', 'qpos_from_positions', 'PositionMap', 'energy_check']
 
 
 # --------------------------------------------------------------------------- reading back
@@ -215,95 +215,159 @@ def qpos_from_positions(tw: Twin, X: np.ndarray) -> np.ndarray:
     Hinges get the link turning angles, slides the link stretches, free roots
     their link's position and direction, the grip its x-displacement; all
     connects are then satisfied exactly (the inverse of :meth:`Twin.positions`).
-    Vectorised over the bodies of each kind (links, free roots, their
-    slide-only children, pinned roots); the grips in a loop.
+    One call builds a :class:`PositionMap`; keep one to map many configurations.
     """
-    m, lat = tw.m, tw.lattice
-    X = np.asarray(X, float)
-    X0 = lat.X0
-    q = np.zeros(m.nq)
-    d = mujoco.MjData(m)
-    mujoco.mj_kinematics(m, d)  # reference pose: qpos0 = 0
-    ang0 = 2 * np.arctan2(d.xquat[:, 3], d.xquat[:, 0])
-    nb = m.nbody
-    bp = -np.ones(nb, int)
-    pb = np.asarray(tw.point_body, int)
-    bp[pb[pb >= 0]] = np.flatnonzero(pb >= 0)
-    if tw.copies:
-        cp = np.array(tw.copies, int)
-        bp[cp[:, 1]] = cp[:, 0]
-    nj, ja = m.body_jntnum, m.body_jntadr
-    jt = lambda k: np.where(nj > k, m.jnt_type[np.minimum(ja + k, m.njnt - 1)], -1)
-    t0, t1, t2 = jt(0), jt(1), jt(2)
-    qa = lambda k: m.jnt_qposadr[np.minimum(ja + k, m.njnt - 1)]
-    par = m.body_parentid
-    idx = np.arange(nb)
-    has = bp >= 0
-    is_root = has & (nj == 3) & (t0 == _SLIDE) & (t1 == _SLIDE) & (t2 == _HINGE)
-    is_pin = has & (nj == 1) & (t0 == _HINGE)
-    is_sl = has & (nj == 1) & (t0 == _SLIDE)
-    is_link = has & (nj == 2) & (t0 == _HINGE) & (t1 == _SLIDE)
-    is_grip = ~has & (idx > 0)
-    bad = idx[(idx > 0) & ~(is_root | is_pin | is_sl | is_link | is_grip)]
-    if len(bad):
-        b = int(bad[0])
-        types = [int(m.jnt_type[j]) for j in range(ja[b], ja[b] + nj[b])]
-        raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)!r}: joints of types {types} "
-                        f"are not of a panto_mj twin")
-    stretch_child = -np.ones(nb, int)
-    stretch_child[par[is_sl]] = idx[is_sl]
-    ang = np.zeros(nb)
-    wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi
-    atan = lambda v: np.arctan2(v[:, 1], v[:, 0])
-    test = twin_test(tw)
-    ref = lat.right_grip[0] if len(lat.right_grip) else test.loaded_node(lat)
-    gx = float((X[ref] - X0[ref]) @ test.direction)          # the machine's travel along its direction
-    for b in idx[is_grip]:                                   # grip bodies, in tree order
-        ang[b] = ang0[b]
-        if nj[b] == 1 and t0[b] == _SLIDE:
-            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(b))
-            tie = tw.meta.get("grip_tie")
-            if tie and name == "grip_machine":     # the machine's point (grip compliance)
-                mp = tie["machine_point"]
-                q[qa(0)[b]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
-            elif tie and name == "grip_right":     # the grip on its tie slide, relative to the machine
-                q[qa(0)[b]] = gx - q[m.jnt_qposadr[ja[par[b]]]]
-            else:
-                q[qa(0)[b]] = gx
-    for sel, free in ((is_root, True), (is_pin, False)):   # free roots / pinned roots, along their slide child
-        b = idx[sel]
-        if not len(b):
-            continue
-        p, o = bp[b], bp[stretch_child[b]]
-        sgn = np.where(np.abs(wrap(atan(X0[p] - X0[o]) - ang0[b])) < 1e-6, 1.0, -1.0)
-        ang[b] = atan(sgn[:, None] * (X[p] - X[o]))
-        if free:
-            dp = X[p] - X0[p]
-            c, s_ = np.cos(ang0[b]), np.sin(ang0[b])
-            q[qa(0)[b]], q[qa(1)[b]] = c * dp[:, 0] + s_ * dp[:, 1], -s_ * dp[:, 0] + c * dp[:, 1]
-            q[qa(2)[b]] = wrap(ang[b] - ang0[b])
+    return PositionMap(tw)(X)
+
+
+class PositionMap:
+    """:func:`qpos_from_positions` of one twin, with everything that does not depend on the points computed once.
+
+    The twin's structure (body kinds, the model point at each link's hinge, reference angles) is read
+    here; a call is then a few vectorised NumPy operations over the bodies of each kind (links, free
+    roots, their slide-only children, pinned roots) and a loop over the grips: ~0.2 ms on 20×3
+    against ~9 ms for building the map (an MjData, the reference kinematics, a point lookup per link).
+    """
+
+    def __init__(self, tw: Twin, data: mujoco.MjData | None = None):
+        m, lat = tw.m, tw.lattice
+        self.tw = tw
+        X0 = lat.X0
+        if data is None:
+            d = mujoco.MjData(m)
+            mujoco.mj_kinematics(m, d)  # reference pose: qpos0 = 0
+            xquat, xanchor = d.xquat, d.xanchor
         else:
-            q[qa(0)[b]] = wrap(ang[b] - ang0[b])
-    b = idx[is_link]                                         # link bodies: hinge at the near end, then stretch
-    if len(b):
-        at = {(round(float(x), 6), round(float(y), 6)): k for k, (x, y) in enumerate(X0)}
-        xa = d.xanchor[ja[b], :2]
-        near = np.array([at.get((round(float(u), 6), round(float(v), 6)), -1) for u, v in xa], int)
-        if np.any(near < 0):
-            k = int(b[np.flatnonzero(near < 0)[0]])
-            raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k)!r}: its hinge is not "
-                            f"at a model point")
-        p = bp[b]
-        ang[b] = atan(X[p] - X[near])
-        q[qa(1)[b]] = np.hypot(*(X[p] - X[near]).T) - np.hypot(*(X0[p] - X0[near]).T)
-    sl = idx[is_sl]                                          # near end of a free root link: slides back along it
-    pp, p = bp[par[sl]], bp[sl]
-    q[qa(0)[sl]] = np.hypot(*(X[pp] - X[p]).T) - np.hypot(*(X0[pp] - X0[p]).T)
-    ang[sl] = ang[par[sl]]
-    if len(b):
-        # a link's parent is a grip, a root, a slide-only body or a link: all angles are known now
-        q[qa(0)[b]] = wrap(ang[b] - ang[par[b]] - (ang0[b] - ang0[par[b]]))
-    return q
+            # the caller's data (a Simulator's: allocating one costs 1-15 ms on 20x3, its arena being
+            # large); its qpos is put back, its kinematics are left at the reference pose
+            d, q = data, data.qpos.copy()
+            d.qpos[:] = m.qpos0
+            mujoco.mj_kinematics(m, d)
+            xquat, xanchor = d.xquat.copy(), d.xanchor.copy()
+            d.qpos[:] = q
+        ang0 = self.ang0 = 2 * np.arctan2(xquat[:, 3], xquat[:, 0])
+        nb = m.nbody
+        bp = -np.ones(nb, int)
+        pb = np.asarray(tw.point_body, int)
+        bp[pb[pb >= 0]] = np.flatnonzero(pb >= 0)
+        if tw.copies:
+            cp = np.array(tw.copies, int)
+            bp[cp[:, 1]] = cp[:, 0]
+        nj, ja = m.body_jntnum, m.body_jntadr
+        jt = lambda k: np.where(nj > k, m.jnt_type[np.minimum(ja + k, m.njnt - 1)], -1)
+        t0, t1, t2 = jt(0), jt(1), jt(2)
+        qa = lambda k: m.jnt_qposadr[np.minimum(ja + k, m.njnt - 1)]
+        self.qa = (qa(0), qa(1), qa(2))
+        par = self.par = m.body_parentid
+        idx = np.arange(nb)
+        has = bp >= 0
+        is_root = has & (nj == 3) & (t0 == _SLIDE) & (t1 == _SLIDE) & (t2 == _HINGE)
+        is_pin = has & (nj == 1) & (t0 == _HINGE)
+        is_sl = has & (nj == 1) & (t0 == _SLIDE)
+        is_link = has & (nj == 2) & (t0 == _HINGE) & (t1 == _SLIDE)
+        is_grip = ~has & (idx > 0)
+        bad = idx[(idx > 0) & ~(is_root | is_pin | is_sl | is_link | is_grip)]
+        if len(bad):
+            b = int(bad[0])
+            types = [int(m.jnt_type[j]) for j in range(ja[b], ja[b] + nj[b])]
+            raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)!r}: joints of types {types} "
+                            f"are not of a panto_mj twin")
+        stretch_child = -np.ones(nb, int)
+        stretch_child[par[is_sl]] = idx[is_sl]
+        test = twin_test(tw)
+        self.ref = lat.right_grip[0] if len(lat.right_grip) else test.loaded_node(lat)
+        self.direction = np.asarray(test.direction, float)
+        tie = tw.meta.get("grip_tie")
+        grips = []                                               # (body, what) in tree order
+        for b in idx[is_grip]:
+            what = None
+            if nj[b] == 1 and t0[b] == _SLIDE:
+                name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(b))
+                what = ("machine" if tie and name == "grip_machine" else
+                        "tied" if tie and name == "grip_right" else "grip")
+            grips.append((int(b), what))
+        self.grips, self.tie = grips, tie
+        self.roots = []
+        wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi
+        atan = lambda v: np.arctan2(v[:, 1], v[:, 0])
+        for sel, free in ((is_root, True), (is_pin, False)):   # free roots / pinned roots, along their slide child
+            b = idx[sel]
+            if not len(b):
+                continue
+            p, o = bp[b], bp[stretch_child[b]]
+            sgn = np.where(np.abs(wrap(atan(X0[p] - X0[o]) - ang0[b])) < 1e-6, 1.0, -1.0)
+            self.roots.append((b, p, o, sgn, free))
+        b = idx[is_link]                                         # link bodies: hinge at the near end, then stretch
+        self.links = None
+        if len(b):
+            near = _point_at(X0, xanchor[ja[b], :2])
+            if np.any(near < 0):
+                k = int(b[np.flatnonzero(near < 0)[0]])
+                raise MjcfError(f"body {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k)!r}: its hinge is not "
+                                f"at a model point")
+            p = bp[b]
+            self.links = (b, p, near, np.hypot(*(X0[p] - X0[near]).T))
+        sl = idx[is_sl]                                          # near end of a free root link: slides back along it
+        pp, p = bp[par[sl]], bp[sl]
+        self.slides = (sl, pp, p, np.hypot(*(X0[pp] - X0[p]).T))
+        self.nq, self.nbody = m.nq, nb
+
+    def __call__(self, X: np.ndarray) -> np.ndarray:
+        """qpos (nq,) putting the twin on the points ``X`` (n_points, 2), mm."""
+        m, lat = self.tw.m, self.tw.lattice
+        X = np.asarray(X, float)
+        X0 = lat.X0
+        q = np.zeros(self.nq)
+        ang0, par = self.ang0, self.par
+        qa0, qa1, qa2 = self.qa
+        ang = np.zeros(self.nbody)
+        wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi
+        atan = lambda v: np.arctan2(v[:, 1], v[:, 0])
+        ref = self.ref
+        gx = float((X[ref] - X0[ref]) @ self.direction)          # the machine's travel along its direction
+        for b, what in self.grips:                               # grip bodies, in tree order
+            ang[b] = ang0[b]
+            if what == "machine":                                # the machine's point (grip compliance)
+                mp = self.tie["machine_point"]
+                q[qa0[b]] = X[mp, 0] - X0[lat.right_grip[0], 0] if len(X) > mp else gx
+            elif what == "tied":                                 # the grip on its tie slide, relative to the machine
+                q[qa0[b]] = gx - q[m.jnt_qposadr[m.body_jntadr[par[b]]]]
+            elif what == "grip":
+                q[qa0[b]] = gx
+        for b, p, o, sgn, free in self.roots:
+            ang[b] = atan(sgn[:, None] * (X[p] - X[o]))
+            if free:
+                dp = X[p] - X0[p]
+                c, s_ = np.cos(ang0[b]), np.sin(ang0[b])
+                q[qa0[b]], q[qa1[b]] = c * dp[:, 0] + s_ * dp[:, 1], -s_ * dp[:, 0] + c * dp[:, 1]
+                q[qa2[b]] = wrap(ang[b] - ang0[b])
+            else:
+                q[qa0[b]] = wrap(ang[b] - ang0[b])
+        if self.links is not None:
+            b, p, near, L0 = self.links
+            ang[b] = atan(X[p] - X[near])
+            q[qa1[b]] = np.hypot(*(X[p] - X[near]).T) - L0
+        sl, pp, p, L0 = self.slides
+        q[qa0[sl]] = np.hypot(*(X[pp] - X[p]).T) - L0
+        ang[sl] = ang[par[sl]]
+        if self.links is not None:
+            b = self.links[0]
+            # a link's parent is a grip, a root, a slide-only body or a link: all angles are known now
+            q[qa0[b]] = wrap(ang[b] - ang[par[b]] - (ang0[b] - ang0[par[b]]))
+        return q
+
+
+def _point_at(X0, P):
+    """Index of the point of ``X0`` (n, 2) at each position of ``P`` (m, 2) to 1e-6 mm, −1 where none is
+    (a sorted search on the rounded coordinates: a dict lookup per position cost ~5 ms on 20×3)."""
+    def keys(A):
+        r = np.round(np.asarray(A, float) * 1e6).astype(np.int64)
+        return r[:, 0] * (1 << 32) + r[:, 1]        # |coordinates| < 2^31 µm·1e-3 = 2 km
+    k0, kp = keys(X0), keys(P)
+    order = np.argsort(k0, kind="stable")
+    pos = np.clip(np.searchsorted(k0[order], kp), 0, len(k0) - 1)
+    hit = k0[order][pos] == kp
+    return np.where(hit, order[pos], -1)
 
 
 def twin_test(tw):

@@ -62,7 +62,11 @@ class SimOptions:
         moved anchor puts the connect's force on a lever off by that gap, an
         error moment the model does not have (1: MuJoCo's own value, 2–5e-4
         of max R on the specimen under a point load along a fiber or at
-        α = 60°; 1e-2: ≤ 2e-5).
+        α = 60°; 1e-2: ≤ 2e-5; the exact forces remove the rest).  Default
+        1e-4 (was 1e-2): a predicted state carries extrapolated anchors, and
+        their error, ∝ the gap, is what MuJoCo's residual sees first — with
+        the model correction, 20×3 bias extension at α = 30°: starts at
+        ~2e-5 N and 157 steps with 1e-2, ~2e-7 N and 32 steps with 1e-4.
     predictor : {'quadratic', 'secant', 'none'}
         Start each point from the quadratic extrapolation in λ of the last
         three settled states (default) or the secant of the last two
@@ -131,6 +135,20 @@ class SimOptions:
         lacks.  Inertia only: the equilibrium is unchanged (20×3 bias
         extension at α = 30°: 194 → 164 steps; default False: the connects'
         physical gaps then settle to ~2e-6 mm instead of < 1e-6 mm).
+    model_correction : bool
+        Adaptive driver: move the predicted state (not with predictor ``'none'``) onto the
+        equilibrium of the model the twin describes (:func:`panto_mj.twin.describe.twin_to_model`:
+        its lattice, per-element stiffnesses and laws, the cosine law exact, as the exact forces make
+        the twin's) by modified-Newton corrections: a factorisation of that model's tangent kept from
+        point to point, renewed once a point when a correction gains less than 3×
+        (:meth:`~panto_mj.twin.predict.Predicting.correct`).  Only the start moves: every point is
+        still settled on MuJoCo's own residual, and a settled state must also have its connects
+        closed (max gap × the stiffest axial spring ≤ the tolerance).  Used where it pays: the third
+        point is started without it, and every point started without it decides for the next (more
+        than 3 MuJoCo steps: correct the next); skipped at a point whose predicted state is already
+        closer to the model's equilibrium than MuJoCo's residual at the last corrected start was (the
+        extrapolated anchors of the soft connects leave a floor there).  Default True: on 20×3 bias
+        extension at α = 30° 194 → ~30 MuJoCo steps; ``PointLog.corrected`` says where it was used.
     twin_dynamics : bool
         Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
         from its spectrum by ``Dynamics(rule='spectrum')``) instead of
@@ -151,7 +169,7 @@ class SimOptions:
     min_steps: int = 1
     max_steps: int = 500
     anchor_correction: bool = True
-    connect_compliance: float = 1e-2
+    connect_compliance: float = 1e-4
     predictor: str = "quadratic"
     constraint_timeconst_s: float = 1e-6
     solver_tolerance: float = 1e-10
@@ -173,6 +191,7 @@ class SimOptions:
     anderson_warm: bool = True
     stability: str = "auto"
     geometric_armature: bool = False
+    model_correction: bool = True
 
     def __post_init__(self):
         if not (np.isfinite(self.connect_compliance) and 0 < self.connect_compliance <= 1):
@@ -219,7 +238,9 @@ class PointLog:
     'max_steps', 'unstable'), ``first_residual_N`` the residual of the
     predicted state, N; ``restarts`` (stagnation or divergence: Anderson
     history reset from the best state, τ × 10), ``mixed`` steps taken from an
-    Anderson-mixed state, ``tau_start_s`` τ at the start of the point, s.
+    Anderson-mixed state, ``tau_start_s`` τ at the start of the point, s;
+    ``corrected`` whether the start was moved onto the equilibrium of the twin's model
+    (``SimOptions.model_correction``).
     """
 
     lam: float
@@ -234,6 +255,7 @@ class PointLog:
     restarts: int = 0
     mixed: int = 0
     tau_start_s: float = float("nan")
+    corrected: bool = False
 
 
 @dataclass

@@ -59,16 +59,26 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
     (diagonal-pivot) SuperLU factorisation (Sylvester's inertia) and, when there are none, estimate
     λ_min by eight inverse iterations on it (a Rayleigh quotient: an upper bound)."""
     import scipy.sparse.linalg as spla
-    K = _tangent(sim, lam)
+    nc = getattr(sim, "_newton", None)
+    lu = None
+    if negative_only and nc and nc.get("lu_lam") == float(lam) and hasattr(nc.get("lu"), "U"):
+        # the model correction factorised the tangent of the twin's model at this point's start, within the
+        # settling tolerance of the twin's state (predict.py): the same inertia, no second factorisation
+        K, lu = nc["K"], nc["lu"]
+    else:
+        K = _tangent(sim, lam)
     if K is None:
         return None
     try:
-        if K.shape[0] <= 400:
+        if K.shape[0] <= (100 if negative_only else 400):
+            # dense eigvalsh: ~1 ms at 86 unknowns (6×1), ~13 ms at 342 (12×2), where the sparse inertia
+            # count and inverse iteration below take ~2 ms
             A = K.toarray()
             return float(np.linalg.eigvalsh(A)[0])
         if negative_only:
-            lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                           options={"SymmetricMode": True})
+            if lu is None:
+                lu = spla.splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                               options={"SymmetricMode": True})
             if not np.any(lu.U.diagonal() < 0):
                 # positive definite: λ_min by a few inverse iterations on that factorisation
                 v = np.random.default_rng(0).normal(size=K.shape[0])
