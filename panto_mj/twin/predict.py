@@ -121,7 +121,11 @@ class Predicting:
                 return None, False
             if s0 <= skip_below_N:
                 return s0, False
-            q_best, s_best, fresh = q, s0, False
+            q_best, s_best, fresh, s_prev, failed = q, s0, False, None, False
+            if nc["solve"] is not None and nc.get("fails", 0) >= 2:
+                # the stale tangent failed at the last two points (a tangent that changes fast, e.g. near a
+                # bifurcation): renew it at once, and try the stale one again at the next point
+                nc["solve"], nc["fails"], ev = None, 1, model.evaluate(q, lam)
             for _ in range(8):
                 if s_best <= tol_N:
                     break
@@ -132,17 +136,24 @@ class Predicting:
                     # kept for the stability check of this point (twin/stability.py): the SuperLU object
                     nc["lu"], nc["K"], nc["lu_lam"] = getattr(nc["solve"], "__self__", None), ev.K, float(lam)
                 q = q_best - nc["solve"](ev.s)
+                if fresh and s_prev is not None and s_best <= s_prev / 100 and s_best ** 2 / s_prev <= 0.1 * tol_N:
+                    # Newton on a fresh tangent converging quadratically: this step lands far below the
+                    # tolerance (MuJoCo's residual checks the state anyway), no evaluation to confirm it
+                    q_best = q
+                    break
                 ev_new = model.evaluate(q, lam, hessian=False)
                 s_new = float(np.abs(ev_new.s).max())
                 if not np.isfinite(s_new):
                     break
                 gained = s_new <= s_best / 3
                 if s_new < s_best:
-                    q_best, s_best, ev = q, s_new, ev_new
+                    s_prev, q_best, s_best, ev = s_best, q, s_new, ev_new
                 if not gained:
                     if fresh:
                         break                     # a fresh tangent gains little: leave it there
-                    nc["solve"], ev = None, model.evaluate(q_best, lam)   # stale: renew at the best state
+                    failed = True
+                    nc["solve"], ev, s_prev = None, model.evaluate(q_best, lam), None   # renew at the best state
+            nc["fails"] = nc.get("fails", 0) + 1 if failed else (nc.get("fails", 0) if fresh else 0)
         except (KeyError, TypeError, ValueError, ArithmeticError, IndexError, RuntimeError,
                 np.linalg.LinAlgError):
             nc["solve"] = None
