@@ -9,6 +9,7 @@ import math
 import mujoco
 import numpy as np
 
+from .anderson import _Secants
 from .read import PositionMap, qpos_from_positions, twin_test
 
 __all__ = ["Predicting"]
@@ -110,7 +111,6 @@ class Predicting:
         nc = self._corrector()
         if nc is False:
             return None, False
-        from ..solve.solvers import factorize
         try:
             model = nc["model"]
             mujoco.mj_kinematics(self.m, self.d)
@@ -126,33 +126,52 @@ class Predicting:
                 # the stale tangent failed at the last two points (a tangent that changes fast, e.g. near a
                 # bifurcation): renew it at once, and try the stale one again at the next point
                 nc["solve"], nc["fails"], ev = None, 1, model.evaluate(q, lam)
-            for _ in range(8):
+            q_cur, ev_cur, ev_best, sec, last, trail = q, ev, ev, None, None, [s0]
+            for _ in range(10):
                 if s_best <= tol_N:
                     break
                 if nc["solve"] is None:
-                    if ev.K is None:
-                        ev = model.evaluate(q_best, lam)
-                    nc["solve"], nc["factors"], fresh = factorize(ev.K), nc["factors"] + 1, True
+                    if ev_best.K is None:
+                        ev_best = model.evaluate(q_best, lam)
+                    q_cur, ev_cur = q_best, ev_best
+                    nc["solve"], nc["factors"], fresh = _solver(ev_best.K), nc["factors"] + 1, True
                     # kept for the stability check of this point (twin/stability.py): the SuperLU object
-                    nc["lu"], nc["K"], nc["lu_lam"] = getattr(nc["solve"], "__self__", None), ev.K, float(lam)
-                q = q_best - nc["solve"](ev.s)
-                if fresh and s_prev is not None and s_best <= s_prev / 100 and s_best ** 2 / s_prev <= 0.1 * tol_N:
-                    # Newton on a fresh tangent converging quadratically: this step lands far below the
-                    # tolerance (MuJoCo's residual checks the state anyway), no evaluation to confirm it
-                    q_best = q
-                    break
-                ev_new = model.evaluate(q, lam, hessian=False)
+                    nc["lu"], nc["K"], nc["lu_lam"] = getattr(nc["solve"], "__self__", None), ev_best.K, float(lam)
+                f = -nc["solve"](ev_cur.s)
+                if fresh:
+                    q_new = q_cur + f                                        # Newton
+                    if s_prev is not None and s_best <= s_prev / 100 and s_best ** 2 / s_prev <= 0.1 * tol_N:
+                        # converging quadratically: this step lands far below the tolerance (MuJoCo's
+                        # residual checks the state anyway), no evaluation to confirm it
+                        q_best = q_new
+                        break
+                else:
+                    # the stale tangent's fixed-point map q → q + f, Anderson-mixed over its last 6 steps
+                    # (the few modes in which the tangent changed, e.g. a softening one, are what the
+                    # secants capture: a refactorisation is rarely needed)
+                    g = q_cur + f
+                    if sec is None:
+                        sec = _Secants(6, len(q_cur))
+                    if last is not None:
+                        sec.append(f - last[0], g - last[1])
+                    last = (f, g)
+                    q_new = g - sec.mix(f) if len(sec) else g
+                ev_new = model.evaluate(q_new, lam, hessian=False)
                 s_new = float(np.abs(ev_new.s).max())
                 if not np.isfinite(s_new):
                     break
-                gained = s_new <= s_best / 3
                 if s_new < s_best:
-                    s_prev, q_best, s_best, ev = s_best, q, s_new, ev_new
-                if not gained:
-                    if fresh:
+                    s_prev, q_best, s_best, ev_best = s_best, q_new, s_new, ev_new
+                trail.append(s_best)
+                if fresh:
+                    if s_new > trail[-2] / 3:
                         break                     # a fresh tangent gains little: leave it there
-                    failed = True
-                    nc["solve"], ev, s_prev = None, model.evaluate(q_best, lam), None   # renew at the best state
+                    q_cur, ev_cur = q_best, ev_best
+                    continue
+                q_cur, ev_cur = q_new, ev_new
+                if len(trail) >= 3 and s_best > trail[-3] / 9 or s_new > 1e3 * s_best:
+                    failed = True                 # the mixing stalls: renew the tangent at the best state
+                    nc["solve"], ev_best, s_prev = None, model.evaluate(q_best, lam), None
             nc["fails"] = nc.get("fails", 0) + 1 if failed else (nc.get("fails", 0) if fresh else 0)
         except (KeyError, TypeError, ValueError, ArithmeticError, IndexError, RuntimeError,
                 np.linalg.LinAlgError):
@@ -162,6 +181,20 @@ class Predicting:
             self.d.qpos[:] = nc["map"](model.positions(q_best, lam))
             return s0, True
         return s0, False
+
+
+def _solver(K):
+    """A solve function for the model's tangent K: the reference solver's (symmetric-mode SuperLU) above
+    :data:`~panto_mj.solve.solvers.SPARSE_ABOVE` unknowns; below, the dense inverse (one matrix-vector
+    product a solve: SciPy's ``lu_solve`` wrapper costs ~0.25 ms a call on 6×1, the product ~10 µs)."""
+    from ..solve.solvers import SPARSE_ABOVE, factorize
+    if K.shape[0] > SPARSE_ABOVE:
+        return factorize(K)
+    A = K.toarray() if hasattr(K, "toarray") else np.asarray(K)
+    inv = np.linalg.inv(A)
+    if not np.all(np.isfinite(inv)):
+        raise np.linalg.LinAlgError("singular tangent")
+    return inv.__matmul__
 
 
 def _linear_guess(tw, u_mm, nc=None):
@@ -186,7 +219,7 @@ def _linear_guess(tw, u_mm, nc=None):
                                 test=twin_test(tw))
         lam = float(u_mm) / float(model.u_max)
         ev = model.evaluate(np.zeros(model.n), 0.0)
-        solve = factorize(ev.K)                        # the reference solver's symmetric-mode SuperLU
+        solve = _solver(ev.K) if nc else factorize(ev.K)   # the reference solver's SuperLU (large K)
         if nc:
             nc["solve"], nc["factors"] = solve, nc["factors"] + 1
         dq = -solve(ev.dsdl) * lam

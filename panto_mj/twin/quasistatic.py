@@ -325,10 +325,12 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     adaptive = options.driver == "adaptive"
     checks = []                     # stability checks: (λ, lowest tangent eigenvalue N/mm, point index)
     floor = 0.0                     # MuJoCo's residual at the last start moved onto the model's equilibrium, N
-    # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (a step costs about
-    # as much as one to three corrections, 6×1 to 20×3): the third point is started without it, and each
-    # point started without it decides for the next
+    # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (measured on the
+    # robustness matrix: with a threshold scaled by the cost of a step, 10 on 6×1, those cells took 1.1-1.3×
+    # the CPU time): the third point is started without it, and each point started without it decides for
+    # the next
     use_correction = options.model_correction
+    worth = 3
     need_prev = np.inf              # the tolerance the last stability check asked for, N
     for k, lam in enumerate(lams):
         steps_k, outcome, rel, corrected = 0, None, None, False
@@ -357,7 +359,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 if corrected:
                     floor = rel.first_residual_N
                 elif options.model_correction and options.predictor != "none":
-                    use_correction = rel.steps > 3 or rel.outcome != "settled"
+                    use_correction = rel.steps > worth or rel.outcome != "settled"
                 steps_k, res, outcome = rel.steps, rel.residual_N, rel.outcome
                 break
             at_max = sim.tau * 10 > options.tau_max_s * (1 + 1e-9)
