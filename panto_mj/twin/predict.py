@@ -66,7 +66,7 @@ class Predicting:
         (``linear``; see :func:`_linear_guess`) or, failing that, the affine stretch along the test's
         travel.  Returns dq/dλ at rest (qpos per unit λ) from the linear response, else None."""
         u = lam * self.u_max
-        nc = self._corrector() if linear and self.opt.model_correction else None
+        nc = getattr(self, "_newton", None) if linear else None     # the corrector's model when built
         if nc:
             guess = _linear_guess(self.tw, u, nc)
         else:

@@ -327,9 +327,9 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     floor = 0.0                     # MuJoCo's residual at the last start moved onto the model's equilibrium, N
     # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (measured on the
     # robustness matrix: with a threshold scaled by the cost of a step, 10 on 6×1, those cells took 1.1-1.3×
-    # the CPU time): the third point is started without it, and each point started without it decides for
-    # the next
-    use_correction = options.model_correction
+    # the CPU time): the first point is started without it (from the linear response), and each point
+    # started without it decides for the next; the third is started without it again as a check
+    use_correction = False
     worth = 3
     need_prev = np.inf              # the tolerance the last stability check asked for, N
     for k, lam in enumerate(lams):
