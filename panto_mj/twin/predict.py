@@ -87,7 +87,9 @@ class Predicting:
                 model, _ = twin_to_model(self.tw)
                 if model.u_max != self.u_max:
                     model = model.replace(u_max=self.u_max)
-                nc = {"model": model, "map": PositionMap(self.tw, self.d), "solve": None, "factors": 0}
+                from ..solve.solvers import SPARSE_ABOVE
+                nc = {"model": model, "map": PositionMap(self.tw, self.d), "solve": None, "factors": 0,
+                      "dense_below": SPARSE_ABOVE}
             except (KeyError, TypeError, ValueError, ArithmeticError, IndexError):
                 nc = False
             self._newton = nc
@@ -122,7 +124,10 @@ class Predicting:
             if s0 <= skip_below_N:
                 return s0, False
             q_best, s_best, fresh, s_prev, failed = q, s0, False, None, False
-            if nc["solve"] is not None and nc.get("fails", 0) >= 2:
+            if model.n <= nc["dense_below"] and nc["solve"] is not None:
+                # a small tangent: its dense inverse costs less than the evaluations a stale one needs
+                nc["solve"], ev = None, model.evaluate(q, lam)
+            elif nc["solve"] is not None and nc.get("fails", 0) >= 2:
                 # the stale tangent failed at the last two points (a tangent that changes fast, e.g. near a
                 # bifurcation): renew it at once, and try the stale one again at the next point
                 nc["solve"], nc["fails"], ev = None, 1, model.evaluate(q, lam)
@@ -137,6 +142,7 @@ class Predicting:
                     nc["solve"], nc["factors"], fresh = _solver(ev_best.K), nc["factors"] + 1, True
                     # kept for the stability check of this point (twin/stability.py): the SuperLU object
                     nc["lu"], nc["K"], nc["lu_lam"] = getattr(nc["solve"], "__self__", None), ev_best.K, float(lam)
+                    nc["lu_res"] = s_best
                 f = -nc["solve"](ev_cur.s)
                 if fresh:
                     q_new = q_cur + f                                        # Newton

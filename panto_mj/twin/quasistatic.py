@@ -388,12 +388,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         if adaptive and settled and _check_stability(sim, options):
             # λ_min varies smoothly along the path: between checks (at least every 4th point) its linear
             # extrapolation from the last two is used while it stays above half the last value
-            pred = None
-            if len(checks) >= 2 and k - checks[-1][2] < 4:
-                (l1, e1, _), (l2, e2, _) = checks[-2], checks[-1]
-                pred = e2 + (lam - l2) * (e2 - e1) / (l2 - l1) if l2 != l1 else e2
-                if not (np.isfinite(pred) and pred > 0.5 * e2 > 0):
-                    pred = None
+            pred = _extrapolated_eigenvalue(checks, k, lam)
             lam_min = pred if pred is not None else _lowest_eigenvalue(sim, lam, negative_only=True)
             if pred is None and lam_min is not None and np.isfinite(lam_min):
                 checks.append((float(lam), float(lam_min), k))
@@ -442,6 +437,18 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
         bar.close()
     return SimResult(lams, U, R, E["a"], E["b"], E["s"], X, G, log, status, message, total, wall,
                      sim.tw, options)
+
+
+def _extrapolated_eigenvalue(checks, k, lam):
+    """λ_min (N/mm) at point k (load factor ``lam``) extrapolated linearly from the last two stability checks
+    ((λ, λ_min, point) in ``checks``), or None when a check is due: none in the last 4 points, fewer than two
+    checks, or the extrapolation below half the last value (λ_min varies smoothly along the path)."""
+    if len(checks) >= 2 and k - checks[-1][2] < 4:
+        (l1, e1, _), (l2, e2, _) = checks[-2], checks[-1]
+        pred = e2 + (lam - l2) * (e2 - e1) / (l2 - l1) if l2 != l1 else e2
+        if np.isfinite(pred) and pred > 0.5 * e2 > 0:
+            return pred
+    return None
 
 
 class _Progress:

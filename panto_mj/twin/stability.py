@@ -61,10 +61,12 @@ def _lowest_eigenvalue(sim, lam, negative_only=False):
     import scipy.sparse.linalg as spla
     nc = getattr(sim, "_newton", None)
     lu = None
-    if negative_only and nc and nc.get("lu_lam") == float(lam) and hasattr(nc.get("lu"), "U"):
-        # the model correction factorised the tangent of the twin's model at this point's start, within the
-        # settling tolerance of the twin's state (predict.py): the same inertia, no second factorisation
-        K, lu = nc["K"], nc["lu"]
+    if (negative_only and nc and nc.get("lu_lam") == float(lam) and nc.get("K") is not None
+            and nc.get("lu_res", np.inf) <= sim.opt.tol_N):
+        # the model correction factorised the tangent of the twin's model at this point, at a state settled
+        # to the driver's tolerance (predict.py; near a bifurcation a state further off can lie a long way
+        # along the soft mode): the inertia of the twin's state, no second factorisation
+        K, lu = nc["K"], (nc["lu"] if hasattr(nc.get("lu"), "U") else None)
     else:
         K = _tangent(sim, lam)
     if K is None:
