@@ -102,10 +102,14 @@ class Predicting:
 
         The model is :func:`panto_mj.twin.describe.twin_to_model` of the twin (lattice, per-element
         stiffnesses and laws; the cosine law exact, as the driver's exact forces make the twin's), built
-        once.  From the points of the predicted state (q = their displacements) modified-Newton
-        corrections q ← q − K⁻¹s(q), K a factorisation of that model's tangent kept from point to point
-        and renewed (once a point) at the best q when a correction gains less than 3× (at most 8), until
-        the model's residual is at most ``tol_N`` (N); then the twin is put on those points
+        once.  From the points of the predicted state (q = their displacements): the fixed-point map
+        q → q − K⁻¹s(q) with K a factorisation of that model's tangent kept from point to point,
+        Anderson-mixed over its last 6 steps (the modes in which the tangent changed are what the secants
+        capture); K is renewed at the best q when the mixing stalls (the best residual not down 9× in two
+        iterations; at once after two points that needed it, and at every point below
+        :data:`~panto_mj.solve.solvers.SPARSE_ABOVE` unknowns, where the dense inverse is cheap), then
+        Newton; at most 10 iterations, until the model's residual is at most ``tol_N`` (N); then the twin
+        is put on those points
         (:class:`~panto_mj.twin.read.PositionMap`).  The connect anchors, R and velocities stay as the
         predictor set them.  A correction that does not reduce the model's residual is not applied, nor
         one from a state whose model residual is at most ``skip_below_N`` (N): returns (residual N,
