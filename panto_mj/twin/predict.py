@@ -95,7 +95,7 @@ class Predicting:
             self._newton = nc
         return nc
 
-    def correct(self, lam, tol_N: float, skip_below_N: float = 0.0):
+    def correct(self, lam, tol_N: float, skip_below_N: float = 0.0, renew_below_N: float = 0.0):
         """Move the predicted state onto the equilibrium at ``lam`` of the model the twin describes
         (``SimOptions.model_correction``); returns that model's residual at the predicted state (N),
         see below.
@@ -113,7 +113,9 @@ class Predicting:
         (:class:`~panto_mj.twin.read.PositionMap`).  The connect anchors, R and velocities stay as the
         predictor set them.  A correction that does not reduce the model's residual is not applied, nor
         one from a state whose model residual is at most ``skip_below_N`` (N): returns (residual N,
-        applied), residual None when the twin describes no model this can use."""
+        applied), residual None when the twin describes no model this can use.  ``renew_below_N`` (N):
+        once the model's residual is at most this, renew K there (a stability check due at this point
+        takes its inertia, twin/stability.py, and Newton finishes the correction)."""
         nc = self._corrector()
         if nc is False:
             return None, False
@@ -139,6 +141,8 @@ class Predicting:
             for _ in range(10):
                 if s_best <= tol_N:
                     break
+                if not fresh and s_best <= renew_below_N:
+                    nc["solve"], ev_best = None, model.evaluate(q_best, lam)
                 if nc["solve"] is None:
                     if ev_best.K is None:
                         ev_best = model.evaluate(q_best, lam)

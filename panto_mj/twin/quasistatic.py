@@ -353,7 +353,10 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 # to equilibrium than the last corrected start was (the extrapolated anchors' floor)
                 tol_c = tol_pt if tol_pt is not None else options.tol_N
                 if use_correction and k != 2:
-                    _, corrected = sim.correct(lam, 0.3 * tol_c, floor)
+                    # a stability check due at this point takes the inertia of a factorisation the correction
+                    # makes at a state settled to the default tolerance (twin/stability.py)
+                    due = _check_stability(sim, options) and _extrapolated_eigenvalue(checks, k, lam) is None
+                    _, corrected = sim.correct(lam, 0.3 * tol_c, floor, options.tol_N if due else 0.0)
             if adaptive:
                 rel = sim.relax(lam * sim.u_max, R_guess, options.max_steps, tol_N=tol_pt)
                 if corrected:
