@@ -167,7 +167,7 @@ def test_the_geometric_armature_cuts_steps_and_keeps_the_equilibrium():
     """α = 30° bias extension on the specimen, Anderson mixing alone (no model correction): with the
     geometric armature (SimOptions.geometric_armature) fewer MuJoCo steps (151 without, 112 with,
     measured), the same equilibria (both within 1e-4 of the reference, within 2e-6 of max R of each
-    other).  With the model correction (the default) it is not needed: 28 steps without, 99 with."""
+    other).  With the model correction (the default) it is not needed: 28 steps without, 111 with."""
     model = build_model(Lattice(6, 1, 13.0, 4, fiber_angle_deg=30.0), BEST, u_max=12.0)
     ref = solve_path(model, 20, "newton")
     xml = to_xml(model_to_spec(model))
