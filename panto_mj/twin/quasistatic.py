@@ -109,6 +109,12 @@ __all__ = ["SimOptions", "SimError", "SimStatus", "PointLog", "SimResult", "simu
 
 
 _EQ = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+# the model correction is used after a point the predictor alone settled in more MuJoCo steps than this;
+# the second where the stability is checked (compression: the points are settled to a tighter tolerance
+# near a bifurcation, and corrections to it cost more).  Measured, CPU time against the reference, min of
+# three interleaved runs: 20×3 bias extension at 30° 1.10 (3), 1.10 (5), 2.04 (never); 12×2 compression
+# at 60° 2.15 (3), 1.89 (5), 1.87 (never); 6×1 compression at 90° 1.87 (3), 1.39 (5), 1.38 (never)
+CORRECTION_WORTH_STEPS = (3, 5)
 
 
 def _step(m, d):
@@ -325,12 +331,11 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
     adaptive = options.driver == "adaptive"
     checks = []                     # stability checks: (λ, lowest tangent eigenvalue N/mm, point index)
     floor = 0.0                     # MuJoCo's residual at the last start moved onto the model's equilibrium, N
-    # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (measured on the
-    # robustness matrix: with a threshold scaled by the cost of a step, 10 on 6×1, those cells took 1.1-1.3×
-    # the CPU time): the first point is started without it (from the linear response), and each point
-    # started without it decides for the next; the third is started without it again as a check
+    # the correction pays where the predictor alone needs more than 3 MuJoCo steps a point (5 where the
+    # stability is checked; CORRECTION_WORTH_STEPS.  A threshold scaled by the cost of a step, 10 on 6×1,
+    # made those cells 1.1-1.3× slower): the first point is started without it (from the linear response),
+    # each point started without it decides for the next, the third is started without it again
     use_correction = False
-    worth = 3
     need_prev = np.inf              # the tolerance the last stability check asked for, N
     for k, lam in enumerate(lams):
         steps_k, outcome, rel, corrected = 0, None, None, False
@@ -362,6 +367,7 @@ def simulate(source, options: SimOptions = SimOptions(), **overrides) -> SimResu
                 if corrected:
                     floor = rel.first_residual_N
                 elif options.model_correction and options.predictor != "none":
+                    worth = CORRECTION_WORTH_STEPS[1 if _check_stability(sim, options) else 0]
                     use_correction = rel.steps > worth or rel.outcome != "settled"
                 steps_k, res, outcome = rel.steps, rel.residual_N, rel.outcome
                 break

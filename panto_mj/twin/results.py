@@ -143,9 +143,9 @@ class SimOptions:
         point to point, renewed once a point when a correction gains less than 3×
         (:meth:`~panto_mj.twin.predict.Predicting.correct`).  Only the start moves: every point is
         still settled on MuJoCo's own residual, and a settled state must also have its connects
-        closed (max gap × the stiffest axial spring ≤ the tolerance).  Used where it pays: the third
-        point is started without it, and every point started without it decides for the next (more
-        than 3 MuJoCo steps: correct the next); skipped at a point whose predicted state is already
+        closed (max gap × the stiffest axial spring ≤ the tolerance).  Used where it pays: the first
+        and third points are started without it, and every point started without it decides for the next (more
+        than 3 MuJoCo steps, 5 where the stability is checked: correct the next); skipped at a point whose predicted state is already
         closer to the model's equilibrium than MuJoCo's residual at the last corrected start was (the
         extrapolated anchors of the soft connects leave a floor there).  Default True: on 20×3 bias
         extension at α = 30° 194 → ~30 MuJoCo steps; ``PointLog.corrected`` says where it was used.
