@@ -83,6 +83,12 @@ How it is made fast and exact (each measured on the shipped models):
   costs the one step that checks it (21 → 13 steps).  ``'secant'`` uses the last two
   states; ``'none'`` only moves the grip and lets the damped model follow
   (about twice the steps).
+* Model correction (``SimOptions.model_correction``, :meth:`Simulator.correct`):
+  where the predictor alone needs more than a few steps a point, the
+  predicted state is moved onto the equilibrium of the model the twin
+  describes (a factorisation of its tangent kept from point to point) and
+  MuJoCo settles it, mostly in its first step (20×3 bias extension at
+  α = 30°: 194 → 34 steps); a settled state must have its connects closed.
 """
 from __future__ import annotations
 

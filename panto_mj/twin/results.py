@@ -139,16 +139,17 @@ class SimOptions:
         Adaptive driver: move the predicted state (not with predictor ``'none'``) onto the
         equilibrium of the model the twin describes (:func:`panto_mj.twin.describe.twin_to_model`:
         its lattice, per-element stiffnesses and laws, the cosine law exact, as the exact forces make
-        the twin's) by modified-Newton corrections: a factorisation of that model's tangent kept from
-        point to point, renewed once a point when a correction gains less than 3×
+        the twin's) by a few iterations with a factorisation of that model's tangent kept from point
+        to point, Anderson-mixed, renewed when they stall
         (:meth:`~panto_mj.twin.predict.Predicting.correct`).  Only the start moves: every point is
         still settled on MuJoCo's own residual, and a settled state must also have its connects
         closed (max gap × the stiffest axial spring ≤ the tolerance).  Used where it pays: the first
-        and third points are started without it, and every point started without it decides for the next (more
-        than 3 MuJoCo steps, 5 where the stability is checked: correct the next); skipped at a point whose predicted state is already
-        closer to the model's equilibrium than MuJoCo's residual at the last corrected start was (the
-        extrapolated anchors of the soft connects leave a floor there).  Default True: on 20×3 bias
-        extension at α = 30° 194 → ~30 MuJoCo steps; ``PointLog.corrected`` says where it was used.
+        and third points are started without it, and every point started without it decides for
+        the next (more than 3 MuJoCo steps, 5 where the stability is checked: correct the next;
+        ``quasistatic.CORRECTION_WORTH_STEPS``); skipped at a point whose predicted state is already
+        closer to the model's equilibrium than MuJoCo's residual at the last corrected start was
+        (the extrapolated anchors of the soft connects leave a floor there).  Default True: on 20×3
+        bias extension at α = 30° 194 → 34 MuJoCo steps; ``PointLog.corrected`` says where it was used.
     twin_dynamics : bool
         Use the τ and ζ the twin was generated with (its metadata; e.g. chosen
         from its spectrum by ``Dynamics(rule='spectrum')``) instead of
