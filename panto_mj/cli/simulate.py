@@ -80,10 +80,10 @@ def run(args) -> int:
     print(f"{tw.lattice.describe()}\nMuJoCo: {res.status.value} — {res.message}; {res.steps} steps, "
           f"{res.wall_s:.3f} s")
     print_table(["λ", "u (mm)", "R (N)", "steps", "residual (N)", "gap (mm)", "settled", "mixed", "restarts",
-                 "τ (s)"],
+                 "τ (s)", "corrected"],
                 [(p.lam, p.u_mm, R, p.steps, p.residual_N, p.gap_mm, "yes" if p.settled else "NO", p.mixed,
-                  p.restarts, p.tau_s) for p, R in zip(res.log, res.R)],
-                ["{:.3f}", "{:.4f}", "{:.6g}", "{}", "{:.2e}", "{:.1e}", "{}", "{}", "{}", "{:.0e}"])
+                  p.restarts, p.tau_s, "yes" if p.corrected else "") for p, R in zip(res.log, res.R)],
+                ["{:.3f}", "{:.4f}", "{:.6g}", "{}", "{:.2e}", "{:.1e}", "{}", "{}", "{}", "{:.0e}", "{}"])
     print("wrote " + ", ".join(str(x) for x in paths))
     if res.status is SimStatus.UNSTABLE:
         raise UserError(res.message)
