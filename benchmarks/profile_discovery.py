@@ -3,7 +3,8 @@
     python benchmarks/profile_discovery.py CASE [--out prof.pstats] [--seconds N]
 
 CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``cycle12x2`` (a 12×2 cycle with pivot
-plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions).  Runs ``diagnose`` on one
+plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions), ``dyn4x1`` (a dynamic
+ramp-and-hold of a 4×1 sheet with pivot friction, force only).  Runs ``diagnose`` on one
 worker (jobs=1, so the profile sees every fit).  ``--seconds N`` stops the run after N s (SIGALRM)
 and keeps the partial profile.  Prints the top functions by cumulative time and the call counts of
 the solver entry points.
@@ -40,7 +41,30 @@ def case(name):
         spec = ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotPlasticity(), LocalDefect(pivot=16)])
         return synthetic_recording(spec, {"a": 6.5, "b": 2.0, "s": 2.2, "psi_y": 0.2, "defect_factor": 0.15},
                                    u, seed=11, description="12x2 cycle: pivot plasticity + weak pivot 16")
-    raise SystemExit(f"unknown case {name!r}: real or cycle12x2")
+    if name == "dyn4x1":
+        return dynamic_case()
+    raise SystemExit(f"unknown case {name!r}: real, cycle12x2 or dyn4x1")
+
+
+def dynamic_case(tau_f=0.01, seed=0):
+    """4x1 (2 links per segment) ramp-and-hold, 3 mm in 3 ms then 4 ms hold, sampled every 0.1 ms, with
+    pivot friction τ_f (N·mm), α = 300 1/s, β = 1e-5 s, σ = 1e-4 N (the case of docs/guide/dynamics.md)."""
+    from panto_mj.io.recording import make_recording
+    from panto_mj.model.dynamic import Dynamics
+    from panto_mj.model.effects import PivotFriction
+    from panto_mj.model.inertia import SPECIMEN_INERTIA
+    from panto_mj.model.lattice import Lattice
+    from panto_mj.model.motion import ramp_and_hold
+    from panto_mj.model.params import ModelSpec
+    from panto_mj.solve.dynamics import solve_dynamic
+    lat = Lattice(4, 1, 10.0, 2)
+    mo = ramp_and_hold(3.0, 0.003, 0.004, 1e-4)
+    spec = ModelSpec(lat, u_max=3.0, effects=[PivotFriction()], dynamics=Dynamics(SPECIMEN_INERTIA))
+    m = spec.build({"a": 6.5, "b": 2.0, "s": 2.2, "tau_f": tau_f, "alpha": 300.0, "beta": 1e-5})
+    r = solve_dynamic(m, mo, substeps=16)
+    R = r.R_N + np.random.default_rng(seed).normal(0, 1e-4, len(r.R_N))
+    return make_recording(lat, mo.u_mm, R, t_s=mo.t_s, sigma={"R_N": 1e-4}, mass=SPECIMEN_INERTIA,
+                          description="4x1 ramp-and-hold with pivot friction")
 
 
 class _Stop(BaseException):       # not an Exception: the candidate fits catch those
@@ -58,6 +82,8 @@ def main():
     ap.add_argument("--seconds", type=float, default=0.0)
     ap.add_argument("--top", type=int, default=45)
     ap.add_argument("--physics", default="default", help="candidate library: default or woven")
+    ap.add_argument("--progress", action="store_true", help="print the diagnosis' progress with wall times")
+    ap.add_argument("--no-profile", action="store_true", help="time only (no cProfile overhead)")
     args = ap.parse_args()
     rec = case(args.case)
     prof = cProfile.Profile()
@@ -66,21 +92,28 @@ def main():
         signal.setitimer(signal.ITIMER_REAL, args.seconds)
     t0 = time.perf_counter()
     stopped = False
-    prof.enable()
+    c0 = time.process_time()
+    say = (lambda m: print(f"[{time.perf_counter() - t0:7.1f} s wall, {time.process_time() - c0:7.1f} s CPU] {m}",
+                           flush=True)) if args.progress else None
+    if not args.no_profile:
+        prof.enable()
     try:
-        d = diagnose([rec], jobs=1, physics=args.physics)
+        d = diagnose([rec], jobs=1, physics=args.physics, progress=say)
     except _Stop:
         stopped, d = True, None
     finally:
         prof.disable()
         signal.setitimer(signal.ITIMER_REAL, 0)
     wall = time.perf_counter() - t0
-    print(f"{args.case}: {'stopped after' if stopped else 'finished in'} {wall:.0f} s")
+    print(f"{args.case}: {'stopped after' if stopped else 'finished in'} {wall:.0f} s wall, "
+          f"{time.process_time() - c0:.0f} s CPU (one process: jobs=1)")
     if d is not None:
         r = d.report
         print(f"verdict {r['verdict']}, effects {[e['label'] for e in r['effects']]}, "
               f"base chi2/dof {r['base_fit']['chi2_dof']:.3g}, "
               f"improved {(r.get('improved_fit') or {}).get('chi2_dof')}")
+    if args.no_profile:
+        return
     if args.out:
         prof.dump_stats(args.out)
     st = pstats.Stats(prof)

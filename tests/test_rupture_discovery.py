@@ -70,6 +70,8 @@ def test_shipped_recordings_without_rupture_show_no_drop():
         if any("rupture" in e for e in k.get("effects", [k["verdict"]])):
             continue
         rec = read_recording(ROOT / "data" / "concealed" / name)
+        if rec.mass is not None:           # dynamic (rec_46 …): a ringing reaction; rupture is not estimated
+            continue
         assert detect_drops(rec, estimate_sigma(rec)["R_N"]) == [], name
         n += 1
     assert n >= 35

@@ -22,7 +22,7 @@ import time
 from ..model.effects import all_locations
 from ..model.effects.compose import compatible
 from .locate import Z_WHITE, locate
-from .search import CoarseForward, Task, run_tasks, start_for
+from .search import CoarseForward, Task, base_values, run_tasks, start_for
 from .selection import CHI2_ADEQUATE, D_CRIT, cv_evidence, evidence
 
 __all__ = ["forward_backward", "adequate", "JOINT_NFEV"]
@@ -41,7 +41,7 @@ def adequate(recs, res) -> tuple[bool, dict]:
 def _sources(res, effects):
     """label → {inner param name: value} of a fit, plus 'base' → a, b, s."""
     from ..model.effects.compose import compose
-    out = {"base": {k: res.params[k] for k in ("a", "b", "s")}}
+    out = {"base": base_values(res.params)}
     for e in compose(effects):
         inner = getattr(e, "inner", e)
         out[inner.label()] = {p.name: res.params[q.name] for p, q in zip(inner.params, e.params)}
@@ -102,7 +102,7 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
     for p in singles:
         p["evidence"] = evidence(base, p["res"])
     singles.sort(key=lambda p: p["evidence"]["D"])
-    src = {"base": {k: base.params[k] for k in ("a", "b", "s")}}
+    src = {"base": base_values(base.params)}
     have = {p["effects"][0].label() for p in singles}
     extra = [p for p in screened if "res" in p and p["effects"][0].label() not in have
              and p["effects"][0].name != "local_defect"]

@@ -37,7 +37,8 @@ from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, degeneracy, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
 from .rupture import attach_rupture
-from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
+from .search import (BASE_KEYS, LIBRARIES, SCREEN_NFEV, CoarseForward, Task, base_values, candidate_effects,
+                     defect_fixed, run_tasks)
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
@@ -89,14 +90,14 @@ def _check(recs):
 def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
     """Stage 1 (screen every candidate) and stage 2 (refit the best few with every parameter free)."""
     lat = recs[0].lattice
-    start = {k: base.params[k] for k in ("a", "b", "s")}
+    start = base_values(base.params)
     cands, locs, skipped = candidate_effects(recs, located, max_defects, base=base, physics=physics)
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
     k16 = eq16(1700.0, 0.4, lat)
     extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
-    tasks = [Task(e.label(), [e], recs, "search", max_nfev=8, extra=extra) for e in cands]
+    tasks = [Task(e.label(), [e], recs, "search", max_nfev=SCREEN_NFEV, extra=extra) for e in cands]
     tasks += [Task(d.label(), [d], recs, {**start, "defect_factor": d.params[0].start},
-                   fixed=defect_fixed(d, base.params), max_nfev=8) for d in locs]
+                   fixed=defect_fixed(d, base.params), max_nfev=SCREEN_NFEV) for d in locs]
     screen = run_tasks(tasks, jobs)
     ok = sorted((c for c in screen if "res" in c), key=lambda c: c["res"].chi2)
     top, names = [], set()
@@ -109,13 +110,16 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
                 (c["effects"][0].pivot is not None) == (kind == "pivot")][:2]
     refit = []
     degenerate = degeneracy(base) is not None
+    dynamic = all(getattr(r, "mass", None) is not None for r in recs)
     for c in top:
         e, res = c["effects"][0], c["res"]
         own = {p.name: res.params[p.name] for p in e.params}
-        st = [{**{k: res.params[k] for k in ("a", "b", "s")}, **own}]
-        if e.name != "local_defect":
+        st = [{**base_values(res.params), **own}]
+        if e.name != "local_defect" and not dynamic:
+            # (a dynamic refit starts from its screening fit alone: each start costs a whole fit of time
+            # integrations, and the screening started from the base fit's valley already)
             alt = c.get("alt_params") or {**start, **{p.name: p.start for p in e.params}}
-            st.append({k: v for k, v in alt.items() if k in ("a", "b", "s") or k in own})
+            st.append({k: v for k, v in alt.items() if k in BASE_KEYS or k in own})
             if degenerate:
                 # a base fit at bounds is no point to start from: also let the fit stage a, b, s itself
                 # (Eq. 16, Y-scaling) from the effect's own starting values
@@ -233,8 +237,10 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
 def _effect_intervals(recs, res, jobs) -> dict:
     """Profile-likelihood intervals of the improved fit's effect parameters (not a, b, s), or {} if none."""
     from ..identify.profile import profile_intervals
-    names = [n for n in res.names if n not in ("a", "b", "s")]
-    if not names:
+    names = [n for n in res.names if n not in BASE_KEYS]
+    if not names or any(getattr(r, "mass", None) is not None for r in recs):
+        # a dynamic recording: every profile point would be a fit of time integrations; the report
+        # keeps the Wald standard errors of the improved fit
         return {}
     if not hasattr(res, "_effect_intervals"):
         try:

@@ -27,7 +27,17 @@ from ..parallel.executor import Executor, LocalExecutor
 from .rupture.effect import is_rupture
 
 __all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned",
-           "LIBRARIES"]
+           "LIBRARIES", "BASE_KEYS", "base_values"]
+
+#: The base model's parameters: a, b, s, and the damping α (1/s), β (s) of a dynamic recording.
+BASE_KEYS = ("a", "b", "s", "alpha", "beta")
+
+
+def base_values(params) -> dict:
+    """The base parameters in ``params`` (a, b, s; α, β when the fit was dynamic): where a candidate's
+    fit starts.  A dynamic candidate that started α, β at their defaults would spend its first
+    iterations (a forward solve each) finding the damping again."""
+    return {k: params[k] for k in BASE_KEYS if k in params}
 
 #: The candidate effects a diagnosis screens, by the physics of the specimen.  ``default``: the
 #: pantographic sheet (the library the selection threshold was calibrated on).  ``woven``: a woven
@@ -90,6 +100,7 @@ def candidate_effects(recs, located, max_defects=24, base=None, places_per_kind=
 
 
 SEARCH_SAMPLES = 48     # samples a history model's grid of starting points is scored on
+SCREEN_NFEV = 8         # least-squares iterations of a screening fit (it ranks candidates)
 
 
 def thinned(rec, max_samples=SEARCH_SAMPLES):
@@ -147,6 +158,23 @@ class Task:
             warnings.simplefilter("ignore", LinAlgWarning)     # a singular trial tangent: the solve fails
             return self._fit()
 
+    @property
+    def dynamic(self) -> bool:
+        """Every recording is dynamic (``specimen.mass``): a forward solve is a time integration."""
+        return all(getattr(r, "mass", None) is not None for r in self.recs)
+
+    def _starts(self, spec):
+        """The grid of starting points; on dynamic recordings only the effect's own grid at the given
+        starts that carry the damping (the base fit's a, b, s, α, β: a dynamic solve costs a second
+        where a quasi-static one costs milliseconds, and the base fit has found the valley of a : b : s)."""
+        dyn = [e for e in self.extra if "alpha" in e]
+        if not self.dynamic or not dyn:
+            return grid_starts(spec, self.extra)
+        eff = [p for p in spec.free_params if p.name not in BASE_KEYS]
+        vals = [p.grid or ((p.start,) if p.start is not None else ()) for p in eff]
+        import itertools
+        return [{**e, **{p.name: v for p, v in zip(eff, combo)}} for e in dyn for combo in itertools.product(*vals)]
+
     def _fit(self):
         recs = self.recs
         umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
@@ -156,8 +184,8 @@ class Task:
             if self.start == "search":
                 # the grid only ranks starting points: a history model scores them on a thinned recording
                 srecs = [thinned(r) for r in recs] if spec.stateful else recs
-                pts = search(srecs, spec, grid_starts(spec, self.extra), recs[0].sigma, forward=self.forward,
-                             keep=2)
+                pts = search(srecs, spec, self._starts(spec), recs[0].sigma, forward=self.forward,
+                             keep=1 if self.dynamic else 2)
                 starts = [th for _, th in pts] or [{}]
             else:
                 starts = [self.start] if isinstance(self.start, dict) else list(self.start)
@@ -165,7 +193,8 @@ class Task:
             for st in starts:
                 try:
                     fits.append(fit(recs, spec, start={k: v for k, v in st.items() if k not in self.fixed},
-                                    max_nfev=self.max_nfev, forward=self.forward))
+                                    max_nfev=self.max_nfev, forward=self.forward,
+                                    exact_final_jacobian=not (self.dynamic and self.max_nfev <= SCREEN_NFEV)))
                 except SOLVE_ERRORS:
                     continue
             if not fits:

@@ -48,6 +48,7 @@ from ..model.params import ModelSpec
 __all__ = ["FitStatus", "FitResult", "fit", "Channel"]
 
 CHANNELS = ("force", "positions")
+BROYDEN_EVERY = 4    # a dynamic fit without sensitivities: a full finite-difference Jacobian every 4th call
 
 
 def _solve_errors():
@@ -196,7 +197,7 @@ def _sens_values(ch, sens):
 
 def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: dict | None = None,
         young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None,
-        forward=Forward) -> FitResult:
+        forward=Forward, exact_final_jacobian: bool = True) -> FitResult:
     """Fit the parameters of ``spec`` to one or more recordings of one specimen.
 
     Parameters
@@ -223,6 +224,10 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
         ``jacobian(theta, names, base)`` (sensitivities, no solve per
         parameter); otherwise, or when that raises SensitivityError, from
         finite differences of warm-started solves.
+    exact_final_jacobian : bool
+        A dynamic fit without sensitivities updates its Jacobian by Broyden's rule between full
+        finite-difference ones; the Jacobian at the solution (standard errors) is a full one unless
+        this is False (a screening fit that only ranks candidates by χ²).
 
     Notes
     -----
@@ -232,14 +237,14 @@ def fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: 
     """
     with NumericalWarnings() as nw:
         res = _fit(recordings, spec, channels=channels, start=start, young_MPa=young_MPa, poisson=poisson,
-                   max_nfev=max_nfev, progress=progress, forward=forward)
+                   max_nfev=max_nfev, progress=progress, forward=forward, exact_final_jacobian=exact_final_jacobian)
     res.numerical_warnings = dict(nw.counts)
     return res
 
 
 def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start: dict | None = None,
         young_MPa: float = 1700.0, poisson: float = 0.4, max_nfev: int = 60, progress=None,
-        forward=Forward) -> FitResult:
+        forward=Forward, exact_final_jacobian: bool = True) -> FitResult:
     """:func:`fit` without the warning count (same parameters)."""
     t0 = time.perf_counter()
     recs = list(recordings)
@@ -329,7 +334,15 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
             raise SensitivityError("non-finite sensitivities")
         return J
 
-    def jac(x):
+    # a dynamic forward model without sensitivities for these parameters (history effects, effect
+    # parameters) costs a whole time integration per finite-difference column: between full
+    # finite-difference Jacobians (every BROYDEN_EVERY-th call) the Jacobian is updated from the
+    # residuals the optimiser has already computed (Broyden's rank-one update: no solve); the
+    # Jacobian at the solution (standard errors) is always a full one
+    dynamic = any(getattr(f, "dynamic", False) for f in fwds)
+    broyden = {"J": None, "x": None, "r": None, "calls": 0, "final": False}
+
+    def jac(x, final=False):
         key = x.tobytes()
         base = cache.get(key) or predict_all(th_of(x))
         if use_sens:
@@ -339,6 +352,14 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
                 log.append({"params": th_of(x), "cost": None,
                             "note": f"sensitivities failed ({exc}); finite-difference Jacobian"})
         r0 = resid(x, base)
+        b = broyden
+        if dynamic and not final and b["J"] is not None and b["calls"] % BROYDEN_EVERY:
+            b["calls"] += 1
+            dx = x - b["x"]
+            if dx @ dx > 0:
+                b["J"] = b["J"] + np.outer((r0 - b["r"]) - b["J"] @ dx, dx) / float(dx @ dx)
+            b["x"], b["r"] = x.copy(), r0
+            return b["J"].copy()
         J = np.empty((len(r0), len(x)))
         warm = base
         for j in range(len(x)):
@@ -351,6 +372,8 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
                     break
                 except SOLVE_ERRORS:
                     J[:, j] = 0.0
+        if dynamic:
+            b.update(J=J.copy(), x=x.copy(), r=r0, calls=b["calls"] + 1)
         return J
 
     status, message = FitStatus.CONVERGED, ""
@@ -378,7 +401,9 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     x = sol.x
     preds = cache.get(x.tobytes()) or predict_all(th_of(x))
     r = resid(x, preds)
-    J = jac(x)
+    J = jac(x, final=exact_final_jacobian)
+    if dynamic and not exact_final_jacobian and broyden["J"] is not None:
+        stages["final_jacobian"] = "Broyden update (standard errors approximate)"
     n, p = len(r), len(x)
     dof = max(n - p, 1)
     chi2 = float(r @ r)

@@ -272,8 +272,9 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
     row_end = [-1]                               # index in ``states`` of the step that ends each row
     status, message, done = DynStatus.COMPLETED, "", 1
 
-    def one_step(h, depth=0):
-        """Advance ``state`` by h (bisecting on failure); returns the last evaluation and ẋ."""
+    def one_step(h, depth=0, last=True):
+        """Advance ``state`` by h (bisecting on failure); returns the last evaluation and ẋ (with a model
+        of history families the evaluation after their update only when ``last``: a row is recorded)."""
         t1 = state["t"] + h
         u1, ud1, udd1 = float(motion.u(t1)), float(motion.v(t1)), float(motion.acc(t1))
         lam1 = u1 / umax
@@ -329,8 +330,8 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
             if depth >= 8:
                 raise DynamicError(f"time step to t = {t1:.6g} s failed even after cutting it {depth} times "
                                    f"(last max |r| = {res:.3g} N)")
-            one_step(h / 2, depth + 1)             # begin_step only froze the previous state: redo it halved
-            return one_step(h / 2, depth + 1)
+            one_step(h / 2, depth + 1, False)      # begin_step only froze the previous state: redo it halved
+            return one_step(h / 2, depth + 1, last)
         Fd = damp_full(xd, fb)
         Fe = S.family_force(X)
         dx = (X - state["X"]).ravel()
@@ -346,7 +347,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
                      Ve=Ve)
         log.append(DynamicStep(t1, h, it, res))
         states.append((t1, h, lam1, ud1, udd1, qk, vk, ak))
-        if S.diss:
+        if S.diss and last:                        # the energies of the updated state, for the row
             o = S.evaluate(qk, lam1, xd, False)
             ev = _Ev(o["R_int"], o["split"], o["s"], None)
         return ev, X, xd
@@ -357,7 +358,7 @@ def solve_dynamic(model, motion: Motion, dt: float | None = None, substeps: int 
             k = substeps if dt is None else max(1, int(np.ceil(span / dt - 1e-9)))
             h = span / k
             for j in range(k):
-                ev, X, xd = one_step(h)
+                ev, X, xd = one_step(h, last=j == k - 1)
             state["t"] = float(tt[i])                     # no drift of the table's times
             record(i, ev, X, xd)
             row_end.append(len(states) - 1)

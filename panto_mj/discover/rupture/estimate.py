@@ -291,6 +291,10 @@ def rupture_candidates(recs, progress=None):
         why = "rupture is estimated on one recording (each specimen breaks its own way)"
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
     rec = recs[0]
+    if getattr(rec, "mass", None) is not None:
+        why = ("rupture is not estimated on a dynamic recording (specimen.mass): its reaction rises and falls "
+               "with the sheet's modes, which the drop test (quasi-static loading steps) would take for breaks")
+        return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
     if np.any(np.asarray(rec.u_mm) < 0):
         return [], [{"name": n, "skipped": "rupture is followed in tension only (the recording has u < 0)"}
                     for n in RUPTURE_NAMES]
