@@ -1,6 +1,7 @@
 """Blind discovery on the concealed recordings: set-level confusion, false discoveries, parameter errors, times.
 
-    python benchmarks/discovery.py [--only rec_01,rec_02] [--json out.json] [--scaling] [--calibrate N [--resume]]
+    python benchmarks/discovery.py [--only rec_01,rec_02] [--set all|static|dynamic] [--json out.json] [--scaling]
+                                   [--calibrate N [--resume]]
 
 Runs ``diagnose`` on every recording of data/concealed/ without looking at
 the answer key, then compares the set of effects found with the key's
@@ -13,6 +14,9 @@ that calibrates the selection threshold (N replicates per seed recording)
 and prints the false-discovery rate at the threshold in use; with ``--resume``
 it keeps the replicates already in benchmarks/calibration.json and runs only
 the missing ones (the same noise seeds, so the union is what one run gives).
+``--set dynamic`` diagnoses only the dynamic recordings (rec_46 …: ``specimen.mass`` in their JSON,
+data/concealed/make_dynamic.py), ``--set static`` only the others; the confusion table gives the
+dynamic ones their own rows.
 """
 from __future__ import annotations
 
@@ -36,6 +40,8 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated recording names ('-' for none)")
     ap.add_argument("--json", default=None, help="write per-recording results here")
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--set", default="all", choices=("all", "static", "dynamic"),
+                    help="which concealed recordings: all (default), static (no specimen.mass) or dynamic")
     ap.add_argument("--scaling", nargs="?", const="all", default="",
                     help="also time diagnoses of 12x2 and 20x3 recordings (optionally only those whose name "
                          "starts with one of these comma-separated prefixes, e.g. 12x2)")
@@ -54,6 +60,8 @@ def main():
     if args.only:
         keep = set(args.only.split(","))
         recs = [r for r in recs if r.name in keep]
+    if args.set != "all":                   # by the recording's own metadata (specimen.mass), not the key
+        recs = [r for r in recs if is_dynamic_file(r) == (args.set == "dynamic")]
     results = {}
     for path in recs:                       # blind: the key is read only after every diagnosis
         t0, c0 = time.perf_counter(), cpu_seconds()
@@ -74,6 +82,12 @@ def main():
     evaluate(results, key)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1, default=str))
+
+
+def is_dynamic_file(path) -> bool:
+    """True for a recording whose JSON has ``specimen.mass`` (a dynamic test)."""
+    meta = json.loads(Path(path).with_suffix(".json").read_text())
+    return "mass" in meta.get("specimen", {})
 
 
 def cpu_seconds():
@@ -140,6 +154,8 @@ def evaluate(results, key):
             g = "rupture" if len(t) == 1 else "rupture + another"
         if key[n].get("sparse"):
             g += " (sparse)"
+        if key[n].get("dynamic"):
+            g = "dynamic: " + g
         groups.setdefault(g, {c: 0 for c in cols})[outcome(true_list(key[n]), found_list(r, key[n]))] += 1
     w = max(len(g) for g in groups)
     print("set-level confusion (rows: truth, columns: outcome)")
