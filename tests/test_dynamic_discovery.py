@@ -1,5 +1,4 @@
 """Discovery on dynamic recordings (issue 20, item 8): the decay-law test, the concealed dynamic set."""
-import json
 from pathlib import Path
 
 import numpy as np
