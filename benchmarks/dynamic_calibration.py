@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from panto_mj.discover.diagnose import diagnose  # noqa: E402
-from panto_mj.discover.search import CoarseForward, base_values  # noqa: E402
+from panto_mj.discover.search import CoarseForward, Task, base_values  # noqa: E402
 from panto_mj.discover.selection import D_CRIT, evidence  # noqa: E402
 from panto_mj.identify.fit import fit  # noqa: E402
 from panto_mj.io.recording import make_recording  # noqa: E402
@@ -69,6 +69,14 @@ def recording(effect, theta, latname, prot, damping, seed):
                           description="calibration replicate")
 
 
+def with_sigma(rec):
+    """``rec`` with σ as the diagnosis sets it (given in the metadata here)."""
+    import copy
+    r = copy.copy(rec)
+    r.sigma = dict(rec.sigma)
+    return r
+
+
 def upper95(k, n):
     return 1.0 if k >= n else float(stats.beta.ppf(0.95, k + 1, n - k))
 
@@ -102,9 +110,11 @@ def main():
         t0 = time.perf_counter()
         rec = recording(eff, th, lat, prot, damp, seed)
         base = fit([rec], forward=CoarseForward)
-        spec = ModelSpec(rec.lattice, u_max=prot[0], effects=[eff])
-        start = {**base_values(base.params), **{p.name: p.start for p in eff.params}}
-        withe = fit([rec], spec, start=start, forward=CoarseForward)
+        # the true effect fitted as a diagnosis' candidate is: its dynamic grid at the base fit, then a fit
+        got = Task(eff.label(), [eff], [with_sigma(rec)], "search", max_nfev=60, extra=[base_values(base.params)])()
+        if "res" not in got:
+            raise RuntimeError(f"{name}: the fit with the true effect failed: {got['error']}")
+        withe = got["res"]
         D = evidence(base, withe)["D"]
         rows.append({"name": name, "truth": eff.name, "parameters": th,
                      "base_chi2_dof": base.chi2 / base.dof, "effect_chi2_dof": withe.chi2 / withe.dof,

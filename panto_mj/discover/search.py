@@ -123,6 +123,19 @@ def thinned(rec, max_samples=SEARCH_SAMPLES):
     return out
 
 
+def dynamic_grid(p, n=5):
+    """Starting values of an effect parameter on a dynamic recording: log-spaced from just above its
+    lower bound (the effect nearly off: the base fit is the best model without it) to the largest
+    value of its quasi-static grid.  A quasi-static grid alone starts far too high for rate effects:
+    over a test of milliseconds a pivot viscosity of 0.1 N·mm·s/rad (the smallest quasi-static start)
+    is a hundred times the whole damping of the sheet."""
+    hi = max(p.grid) if p.grid else (p.start if p.start is not None else p.upper / 3.0)
+    lo = p.lower * 3.0
+    if not (hi > lo > 0):
+        return tuple(p.grid) or ((p.start,) if p.start is not None else ())
+    return tuple(float(v) for v in np.geomspace(lo, hi, n))
+
+
 def defect_fixed(defect, base_params):
     """Parameters held in a defect's screening fit: those of the other families (see the module docstring)."""
     keep = ("s",) if defect.pivot is not None else ("a", "b")
@@ -171,7 +184,7 @@ class Task:
         if not self.dynamic or not dyn:
             return grid_starts(spec, self.extra)
         eff = [p for p in spec.free_params if p.name not in BASE_KEYS]
-        vals = [p.grid or ((p.start,) if p.start is not None else ()) for p in eff]
+        vals = [dynamic_grid(p) for p in eff]
         import itertools
         return [{**e, **{p.name: v for p, v in zip(eff, combo)}} for e in dyn for combo in itertools.product(*vals)]
 
