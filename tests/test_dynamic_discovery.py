@@ -123,3 +123,23 @@ def test_ramp_and_hold_friction_sticks_so_the_envelope_is_not_linear():
     d = decay_law(r.t_s, r.R_N + np.random.default_rng(0).normal(0, 2e-4, len(r.R_N)),
                   t_start=0.003, sigma=2e-4)
     assert d.law != "friction"
+
+
+def test_diagnosis_reports_the_decay_law_of_a_dynamic_recordings_hold():
+    """rec_46 (concealed, MuJoCo truth with pivot viscosity): its hold rings down exponentially; a
+    quasi-static recording gets no decay test."""
+    from panto_mj.discover.diagnose import _decay_tests
+    from panto_mj.discover.locate import estimate_sigma
+    from panto_mj.io.recording import read_recording
+    rec = read_recording(ROOT / "data" / "concealed" / "rec_46")
+    rec.sigma = estimate_sigma(rec)
+    got = _decay_tests([rec])["decay_law"][0]
+    assert got["law"] == "viscous" and got["evidence"] < -10
+    assert _decay_tests([read_recording(ROOT / "data" / "concealed" / "rec_01")]) == {}
+
+
+def test_dynamic_screening_starts_reach_down_to_the_effect_nearly_off():
+    from panto_mj.discover.search import dynamic_grid
+    from panto_mj.model.effects import PivotViscosity
+    g = dynamic_grid(PivotViscosity.params[0])
+    assert g[0] == pytest.approx(3e-4) and g[-1] == pytest.approx(10.0) and len(g) == 5

@@ -189,7 +189,8 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
               "noise": {"sigma": base.sigma, "given": [sorted(r.sigma) for r in recordings],
                         "estimated": sorted({k for r in recordings for k in base.sigma if k not in r.sigma}),
                         "note": note},
-              "tests": {k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
+              "tests": {**{k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
+                        **_decay_tests(recs)},
               "selection": {"criterion": "per-channel likelihood, σ profiled, BIC penalty",
                             "decisive_if_delta_bic_below": -D_CRIT, "false_discovery_target": FDR_TARGET,
                             "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE, "physics": physics},
@@ -232,6 +233,29 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     report["numerical_warnings"] = _warnings([base, improved] + [c.get("res") for c in screen + pool])
     report["seconds"] = round(time.perf_counter() - t0, 2)
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
+
+
+def _decay_tests(recs) -> dict:
+    """For dynamic recordings that end in a hold: the decay law of the ringing there
+    (:func:`panto_mj.discover.decay.decay_law`: linear envelope = dry friction, exponential = viscous),
+    as ``{"decay_law": [per recording: its JSON or {"skipped": why}]}``; {} when no recording is dynamic."""
+    from ..errors import InputError as _Bad
+    from .decay import decay_law
+    out = []
+    for r in recs:
+        if getattr(r, "mass", None) is None:
+            continue
+        ph = r.phases()
+        moving = np.flatnonzero(ph != "hold")
+        if not len(moving) or moving[-1] + 1 >= len(ph):
+            out.append({"skipped": "the recording does not end in a hold (no ringdown)"})
+            continue
+        try:
+            out.append(decay_law(r.t_s, r.R_N, t_start=float(r.t_s[moving[-1] + 1]),
+                                 sigma=r.sigma.get("R_N")).to_json())
+        except _Bad as exc:
+            out.append({"skipped": str(exc)})
+    return {"decay_law": out} if out else {}
 
 
 def _effect_intervals(recs, res, jobs) -> dict:
