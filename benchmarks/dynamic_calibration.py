@@ -86,14 +86,41 @@ def main():
     ap.add_argument("--json", default=str(ROOT / "benchmarks" / "calibration_dynamic.json"))
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--quick", action="store_true", help="two none and two effect recordings")
+    ap.add_argument("--effects-first", action="store_true", help="the effect recordings before the none ones")
+    ap.add_argument("--only", default="", help="comma-separated row names (e.g. friction-small,none-2)")
     args = ap.parse_args()
     nones, effs = (NONE[:2], EFFECT[:2]) if args.quick else (NONE, EFFECT)
+    if args.only:
+        keep = args.only.split(",")
+        nones = [c for c in nones if c[0] in keep]
+        effs = sorted((c for c in effs if c[0] in keep), key=lambda c: keep.index(c[0]))
     rows = []
     out = Path(args.json)
 
     def save():
         out.write_text(json.dumps({"D_CRIT": D_CRIT, "sigma_R_N": SIGMA, "rows": rows}, indent=1) + "\n")
 
+    def effect_rows():
+        for name, eff, th, lat, prot, damp, seed in effs:
+            t0 = time.perf_counter()
+            rec = recording(eff, th, lat, prot, damp, seed)
+            base = fit([rec], forward=CoarseForward)
+            # the true effect fitted as a diagnosis' candidate is: its dynamic grid at the base fit, then a fit
+            got = Task(eff.label(), [eff], [with_sigma(rec)], "search", max_nfev=60,
+                       extra=[base_values(base.params)])()
+            if "res" not in got:
+                raise RuntimeError(f"{name}: the fit with the true effect failed: {got['error']}")
+            withe = got["res"]
+            D = evidence(base, withe)["D"]
+            rows.append({"name": name, "truth": eff.name, "parameters": th,
+                         "base_chi2_dof": base.chi2 / base.dof, "effect_chi2_dof": withe.chi2 / withe.dof,
+                         "fitted": {p.name: withe.params[p.name] for p in eff.params},
+                         "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
+            print(rows[-1], flush=True)
+            save()
+
+    if args.effects_first:
+        effect_rows()
     for name, eff, th, lat, prot, damp, seed in nones:
         t0 = time.perf_counter()
         d = diagnose([recording(eff, th, lat, prot, damp, seed)], jobs=args.jobs)
@@ -106,22 +133,8 @@ def main():
                      "seconds": round(time.perf_counter() - t0, 1)})
         print(rows[-1], flush=True)
         save()
-    for name, eff, th, lat, prot, damp, seed in effs:
-        t0 = time.perf_counter()
-        rec = recording(eff, th, lat, prot, damp, seed)
-        base = fit([rec], forward=CoarseForward)
-        # the true effect fitted as a diagnosis' candidate is: its dynamic grid at the base fit, then a fit
-        got = Task(eff.label(), [eff], [with_sigma(rec)], "search", max_nfev=60, extra=[base_values(base.params)])()
-        if "res" not in got:
-            raise RuntimeError(f"{name}: the fit with the true effect failed: {got['error']}")
-        withe = got["res"]
-        D = evidence(base, withe)["D"]
-        rows.append({"name": name, "truth": eff.name, "parameters": th,
-                     "base_chi2_dof": base.chi2 / base.dof, "effect_chi2_dof": withe.chi2 / withe.dof,
-                     "fitted": {p.name: withe.params[p.name] for p in eff.params},
-                     "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
-        print(rows[-1], flush=True)
-        save()
+    if not args.effects_first:
+        effect_rows()
     fd = [r for r in rows if r["truth"] == "none"]
     mi = [r for r in rows if r["truth"] != "none"]
     k, n = sum(r["false_discovery"] for r in fd), len(fd)
