@@ -37,7 +37,8 @@ from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, degeneracy, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
 from .rupture import attach_rupture
-from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
+from .search import (BASE_KEYS, LIBRARIES, SCREEN_NFEV, CoarseForward, Task, base_values, candidate_effects,
+                     defect_fixed, run_tasks)
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
@@ -89,14 +90,14 @@ def _check(recs):
 def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
     """Stage 1 (screen every candidate) and stage 2 (refit the best few with every parameter free)."""
     lat = recs[0].lattice
-    start = {k: base.params[k] for k in ("a", "b", "s")}
+    start = base_values(base.params)
     cands, locs, skipped = candidate_effects(recs, located, max_defects, base=base, physics=physics)
     say(f"screening {len(cands)} effects and {len(locs)} defect locations")
     k16 = eq16(1700.0, 0.4, lat)
     extra = [start, {"a": k16.a, "b": k16.b, "s": k16.s}]
-    tasks = [Task(e.label(), [e], recs, "search", max_nfev=8, extra=extra) for e in cands]
+    tasks = [Task(e.label(), [e], recs, "search", max_nfev=SCREEN_NFEV, extra=extra) for e in cands]
     tasks += [Task(d.label(), [d], recs, {**start, "defect_factor": d.params[0].start},
-                   fixed=defect_fixed(d, base.params), max_nfev=8) for d in locs]
+                   fixed=defect_fixed(d, base.params), max_nfev=SCREEN_NFEV) for d in locs]
     screen = run_tasks(tasks, jobs)
     ok = sorted((c for c in screen if "res" in c), key=lambda c: c["res"].chi2)
     top, names = [], set()
@@ -109,13 +110,16 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
                 (c["effects"][0].pivot is not None) == (kind == "pivot")][:2]
     refit = []
     degenerate = degeneracy(base) is not None
+    dynamic = all(getattr(r, "mass", None) is not None for r in recs)
     for c in top:
         e, res = c["effects"][0], c["res"]
         own = {p.name: res.params[p.name] for p in e.params}
-        st = [{**{k: res.params[k] for k in ("a", "b", "s")}, **own}]
-        if e.name != "local_defect":
+        st = [{**base_values(res.params), **own}]
+        if e.name != "local_defect" and not dynamic:
+            # (a dynamic refit starts from its screening fit alone: each start costs a whole fit of time
+            # integrations, and the screening started from the base fit's valley already)
             alt = c.get("alt_params") or {**start, **{p.name: p.start for p in e.params}}
-            st.append({k: v for k, v in alt.items() if k in ("a", "b", "s") or k in own})
+            st.append({k: v for k, v in alt.items() if k in BASE_KEYS or k in own})
             if degenerate:
                 # a base fit at bounds is no point to start from: also let the fit stage a, b, s itself
                 # (Eq. 16, Y-scaling) from the effect's own starting values
@@ -185,7 +189,8 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
               "noise": {"sigma": base.sigma, "given": [sorted(r.sigma) for r in recordings],
                         "estimated": sorted({k for r in recordings for k in base.sigma if k not in r.sigma}),
                         "note": note},
-              "tests": {k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
+              "tests": {**{k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
+                        **_decay_tests(recs)},
               "selection": {"criterion": "per-channel likelihood, σ profiled, BIC penalty",
                             "decisive_if_delta_bic_below": -D_CRIT, "false_discovery_target": FDR_TARGET,
                             "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE, "physics": physics},
@@ -230,11 +235,36 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     return Diagnosis(report, base, improved, recs, located, time.perf_counter() - t0, sel)
 
 
+def _decay_tests(recs) -> dict:
+    """For dynamic recordings that end in a hold: the decay law of the ringing there
+    (:func:`panto_mj.discover.decay.decay_law`: linear envelope = dry friction, exponential = viscous),
+    as ``{"decay_law": [per recording: its JSON or {"skipped": why}]}``; {} when no recording is dynamic."""
+    from ..errors import InputError as _Bad
+    from .decay import decay_law
+    out = []
+    for r in recs:
+        if getattr(r, "mass", None) is None:
+            continue
+        ph = r.phases()
+        moving = np.flatnonzero(ph != "hold")
+        if not len(moving) or moving[-1] + 1 >= len(ph):
+            out.append({"skipped": "the recording does not end in a hold (no ringdown)"})
+            continue
+        try:
+            out.append(decay_law(r.t_s, r.R_N, t_start=float(r.t_s[moving[-1] + 1]),
+                                 sigma=r.sigma.get("R_N")).to_json())
+        except _Bad as exc:
+            out.append({"skipped": str(exc)})
+    return {"decay_law": out} if out else {}
+
+
 def _effect_intervals(recs, res, jobs) -> dict:
     """Profile-likelihood intervals of the improved fit's effect parameters (not a, b, s), or {} if none."""
     from ..identify.profile import profile_intervals
-    names = [n for n in res.names if n not in ("a", "b", "s")]
-    if not names:
+    names = [n for n in res.names if n not in BASE_KEYS]
+    if not names or any(getattr(r, "mass", None) is not None for r in recs):
+        # a dynamic recording: every profile point would be a fit of time integrations; the report
+        # keeps the Wald standard errors of the improved fit
         return {}
     if not hasattr(res, "_effect_intervals"):
         try:
