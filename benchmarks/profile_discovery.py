@@ -2,7 +2,8 @@
 
     python benchmarks/profile_discovery.py CASE [--out prof.pstats] [--seconds N]
 
-CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``cycle12x2`` (a 12×2 cycle with pivot
+CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``rec_NN`` (a concealed recording of
+data/concealed/, e.g. the 12×2 rupture sheet rec_45), ``cycle12x2`` (a 12×2 cycle with pivot
 plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions).  Runs ``diagnose`` on one
 worker (jobs=1, so the profile sees every fit).  ``--seconds N`` stops the run after N s (SIGALRM)
 and keeps the partial profile.  Prints the top functions by cumulative time and the call counts of
@@ -40,7 +41,9 @@ def case(name):
         spec = ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotPlasticity(), LocalDefect(pivot=16)])
         return synthetic_recording(spec, {"a": 6.5, "b": 2.0, "s": 2.2, "psi_y": 0.2, "defect_factor": 0.15},
                                    u, seed=11, description="12x2 cycle: pivot plasticity + weak pivot 16")
-    raise SystemExit(f"unknown case {name!r}: real or cycle12x2")
+    if name.startswith("rec_"):
+        return read_recording(ROOT / "data" / "concealed" / name)
+    raise SystemExit(f"unknown case {name!r}: real, cycle12x2 or a concealed recording rec_NN")
 
 
 class _Stop(BaseException):       # not an Exception: the candidate fits catch those
@@ -57,6 +60,7 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--seconds", type=float, default=0.0)
     ap.add_argument("--top", type=int, default=45)
+    ap.add_argument("--progress", action="store_true", help="print the diagnosis' progress lines (stderr)")
     ap.add_argument("--physics", default="default", help="candidate library: default or woven")
     args = ap.parse_args()
     rec = case(args.case)
@@ -68,7 +72,9 @@ def main():
     stopped = False
     prof.enable()
     try:
-        d = diagnose([rec], jobs=1, physics=args.physics)
+        say = (lambda t: print(f"{time.perf_counter() - t0:8.1f} s  {t}", file=sys.stderr, flush=True)) \
+            if args.progress else None
+        d = diagnose([rec], jobs=1, physics=args.physics, progress=say)
     except _Stop:
         stopped, d = True, None
     finally:

@@ -28,6 +28,7 @@ import numpy as np
 from ...model.rupture import anchor_free_fragments, break_elements, extend_positions
 from ...solve.prediction import Prediction
 from ...solve.relax import descend, equilibrium
+from ...solve.rupture.follow import advance
 from ...solve.solvers import Status
 from ..forward import Forward, ForwardError
 from .forward import OPTS, envelope, on_path, state_at
@@ -72,8 +73,15 @@ class PrescribedBreaks(Forward):
     def analytic_jacobian(self) -> bool:
         return False
 
-    def path(self, theta):
-        """The followed path: an object with lam, R, main_xy, X (final model's points), events, model."""
+    def path(self, theta, warm=None):
+        """The followed path: an object with lam, R, main_xy, X (final model's points), events, model, and
+        ``states`` (q of every row, the warm start of a nearby parameter set).
+
+        ``warm``: the ``states`` of a path at nearby parameters (the same grid and events), whose rows
+        start the Newton solves (then the tangent predictor; then Newton/descent from the last row as
+        without them, :func:`panto_mj.solve.rupture.follow.advance`) and the energy descent that settles
+        each event (a stable state reached downhill from a point that close is the nearby one; from the
+        state before the breaks when that descent fails)."""
         intact = self.spec.build(theta)
         u_max = self.spec.u_max
         M, _ = anchor_free_fragments(intact, intact.X0)
@@ -82,11 +90,13 @@ class PrescribedBreaks(Forward):
         rows, events = [], []
         piv, links = [], []
         todo = list(self.events)
+        last = None
+        seed = (lambda k: warm[k] if warm is not None and k < len(warm) else None)
         for lam in self.lams:
-            r = equilibrium(M, q, float(lam), OPTS)
+            r = advance(M, q, lam_prev, float(lam), OPTS, last=last, start=seed(len(rows)))
             if r.status is not Status.CONVERGED:
                 raise ForwardError(f"no equilibrium at u = {lam * u_max:.4g} mm with the prescribed breaks")
-            q, lam_prev = r.u, float(lam)
+            q, lam_prev, last = r.u, float(lam), r
             rows.append((lam_prev, M, q))
             while todo and (todo[0][0] / u_max) <= lam_prev + 1e-15:
                 ue, p, l = todo.pop(0)
@@ -97,10 +107,15 @@ class PrescribedBreaks(Forward):
                 Mb = break_elements(intact, pivots=piv, links=links)
                 X = extend_positions(X, M, Mb)
                 M, _ = anchor_free_fragments(Mb, X)
-                d = descend(M, M.displacements(X), lam_prev, OPTS)
+                d = None
+                w = seed(len(rows))                    # the settled state at nearby parameters: descend from it
+                if w is not None and len(w) == M.n:
+                    d = descend(M, w, lam_prev, OPTS)
+                if d is None or d.status is not Status.CONVERGED:
+                    d = descend(M, M.displacements(X), lam_prev, OPTS)
                 if d.status is not Status.CONVERGED:
                     raise ForwardError(f"no equilibrium after the breaks at u = {ue:.4g} mm")
-                q = d.u
+                q, last = d.u, d
                 elements = [{"kind": "pivot", "index": int(np.searchsorted(intact.lattice.pivots, c))} for c in p] + \
                     [{"kind": "link", "index": int(x)} for x in l]
                 events.append(SimpleNamespace(lam=lam_prev, u_mm=ue, elements=elements,
@@ -111,11 +126,14 @@ class PrescribedBreaks(Forward):
         R = np.array([r[1].evaluate(r[2], r[0], hessian=False).R for r in rows])
         X = np.array([extend_positions(r[1].positions(r[2], r[0]), r[1], final) for r in rows])
         main_xy = np.array([r[1].main_positions(r[1].positions(r[2], r[0])) for r in rows])
-        return SimpleNamespace(lam=lam, R=R, X=X, main_xy=main_xy, events=events, model=final)
+        return SimpleNamespace(lam=lam, R=R, X=X, main_xy=main_xy, events=events, model=final,
+                               states=[r[2] for r in rows])
 
     def predict(self, theta, warm=None) -> Prediction:
+        seed = getattr(warm, "states", None)
+        seed = seed.get("prescribed") if isinstance(seed, dict) else None
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            path = self.path(theta)
+            path = self.path(theta, seed)
         self.last_path = path
         intact = self.spec.build(theta)
         u = np.asarray(self.rec.u_mm, float)
@@ -133,4 +151,4 @@ class PrescribedBreaks(Forward):
                 raise ForwardError(f"no equilibrium of the broken sheet at u = {u[i]:.4g} mm")
             R[i] = M.evaluate(r.u, float(lam_s[i]), hessian=False).R
             xy[i] = M.main_positions(M.positions(r.u, float(lam_s[i])))
-        return Prediction(R, xy, None, {}, theta={**self.spec.fixed, **theta})
+        return Prediction(R, xy, {"prescribed": path.states}, {}, theta={**self.spec.fixed, **theta})
