@@ -76,7 +76,10 @@ links on axial strain, –):
    every other candidate, with one parameter per broken element.  The
    numbers of drops, events and broken elements are reported.  Steps 3–5
    run twice (``PASSES``): the second time from the whole-curve a, b, s, which
-   the drop sizes pin better than the samples before the first drop.
+   the drop sizes pin better than the samples before the first drop (when the
+   second pass names the same elements at the same drops, its whole-curve fit
+   would be the first one's — same prescribed breaks, started at its optimum —
+   and is not run again).  The intact fit is shared by the two targets.
 """
 from __future__ import annotations
 
@@ -138,9 +141,11 @@ def _cov(res):
     return C * np.outer(sd, sd)
 
 
-def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict:
+def estimate_rupture(rec, target="pivot", criterion=None, progress=None, intact=None) -> dict:
     """Estimate the rupture of one recording (σ in ``rec.sigma``) for one target (see the module docstring).
 
+    ``intact``: the intact fit of the same recording (the ``'intact'`` of an earlier call, e.g. for the
+    other target: the samples before the first drop do not depend on the target), else fitted here.
     Returns {'effect': FoundRupture, 'res': FitResult (whole curve, thresholds held), 'intact': FitResult
     (pre-drop samples), 'drops': [Drop]}; raises ValueError when the recording has no drop.
     """
@@ -156,8 +161,9 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
     if np.isfinite(pre.R_N).sum() < 10:
         raise ValueError(f"only {np.isfinite(pre.R_N).sum()} force samples before the first drop "
                          f"(u = {drops[0].u_after_mm:.4g} mm): too few to fit the intact sheet")
-    say(f"{target} rupture: intact fit on the {drops[0].before + 1} samples before the first drop")
-    intact = _intact_fit(pre)
+    if intact is None:
+        say(f"{target} rupture: intact fit on the {drops[0].before + 1} samples before the first drop")
+        intact = _intact_fit(pre)
     theta = {k: intact.params[k] for k in ("a", "b", "s")}
     cov = _cov(intact)
     best = None
@@ -173,6 +179,8 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
         if not g.elements:
             raise ValueError(f"no {target} break pays for itself at any of the {len(drops)} drops "
                              f"(evidence D ≥ −{D_CRIT:g} for each)")
+        if best is not None and _events(best[0]) == _events(g):
+            break                                  # the same breaks at the same drops: the same whole-curve fit
         say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops")
         whole = _prescribed_fit([rec], [], g, theta, {}, PRESCRIBED_NFEV)
         if best is None or whole.chi2 < best[1].chi2:
@@ -191,6 +199,11 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
     say(f"{target} rupture: whole-curve fit through the rupture path, thresholds held")
     res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
     return {"effect": eff, "res": res, "intact": intact, "drops": drops}
+
+
+def _events(g):
+    """The broken elements per drop of a drop-by-drop estimation (what its whole-curve fit prescribes)."""
+    return [tuple(x["index"] for x in d["elements"]) for d in g.per_drop]
 
 
 def _intact_fit(pre, keep=4):
@@ -298,13 +311,14 @@ def rupture_candidates(recs, progress=None):
     if not drops:
         why = (f"no force drop (no loading step with a force fall beyond {K_DROP:g}·√2·σ_R): nothing broke")
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
-    pool = []
+    pool, intact = [], None
     for target, crit, _ in TARGETS:
         name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
         try:
             with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
                 warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
-                out = estimate_rupture(rec, target, crit, progress)
+                out = estimate_rupture(rec, target, crit, progress, intact=intact)
+            intact = out["intact"]                 # one intact fit serves both targets
             pool.append({"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"]})
         except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
             pool.append({"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"})

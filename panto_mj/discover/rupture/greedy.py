@@ -18,13 +18,14 @@ from ...model.params import ModelSpec
 from ...model.rupture import anchor_free_fragments, break_elements, extend_positions
 from ...model.rupture.criteria import BoundCriterion
 from ...solve.relax import descend, equilibrium
+from ...solve.rupture.follow import advance
 from ...solve.rupture.path import RuptureOptions, solve_rupture_path
 from ...solve.solvers import Status
 from ..selection import D_CRIT
 from .effect import NEVER, FoundRupture, fixed_thresholds
 
 __all__ = ["Greedy", "counts", "CAND_WITHIN", "CAND_WITHIN_XY", "SCREEN", "SCREEN_SAMPLES", "AMBIGUOUS_DCHI2",
-           "WINDOW", "MAX_CANDIDATES", "MAX_CASCADE"]
+           "WINDOW", "MAX_CANDIDATES", "MAX_CASCADE", "LOOKAHEAD"]
 
 CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the largest at the drop (force only)
 CAND_WITHIN_XY = 0.5    # the same with positions (they can tell a weak element from the most loaded one)
@@ -34,6 +35,7 @@ AMBIGUOUS_DCHI2 = 6.0   # candidates within this χ² of the best are equally pl
 WINDOW = 30             # samples after a drop that rank the candidates
 MAX_CANDIDATES = 16
 MAX_CASCADE = 8         # most elements named in one drop
+LOOKAHEAD = 0           # next-ranked first elements whose cascades are followed too (see _Greedy._look_ahead)
 _FWD_TOL_MM = 1e-2      # event location tolerance of the forward model, mm (samples are ≥ 0.05 mm apart)
 
 
@@ -57,13 +59,13 @@ def _window_chi2(M, q, lam0, rec, idx, u_max, ref):
     b, Rb, Xb = ref
     chi, opts = 0.0, OPTS
     r = descend(M, q, lam0, opts)          # just broken: settled by energy descent, as the rupture path does
-    q = r.u
+    q, lam_q = r.u, lam0
     for i in idx:
         lam = float(rec.u_mm[i]) / u_max
-        r = equilibrium(M, q, lam, opts)
+        r = advance(M, q, lam_q, lam, opts, last=r)      # tangent predictor (solve.rupture.follow)
         if r.status is not Status.CONVERGED:
             return np.inf
-        q = r.u
+        q, lam_q = r.u, lam
         R, X = _observed(M, q, lam, nodes)
         if np.isfinite(rec.R_N[i]) and np.isfinite(rec.R_N[b]):
             chi += (((rec.R_N[i] - rec.R_N[b]) - (R - Rb)) / sR) ** 2
@@ -178,73 +180,12 @@ class _Greedy:
         nodes = np.array(rec.tracked_nodes, int) - 1 if self.positions else np.array([], int)
         ref = (d.before, *_observed(M, qb, lam_b, nodes))
         penalty = float(np.log(max(self.n_res, 2)))
-        els, first, rejected = [], None, None
         prev = self.fixed[k] if self.fixed is not None else None
-        while len(els) < MAX_CASCADE:                  # the drop's elements: each must pay for itself
-            ca = self.values_at(M, qa, lam_a, self.crit)
-            oa = self.values_at(M, qa, lam_a, self.crit_other)
-            if prev is not None:                       # elements kept from the earlier estimation
-                if len(els) == len(prev["elements"]):
-                    rejected = prev["rejected_next"]
-                    break
-                px = prev["elements"][len(els)]
-                best = px["index"]
-                states = {best: self._broken(model, M, qa, lam_a, piv, links, best)}
-                chi, chi0, D = {best: px["delta_chi2_window"]}, 0.0, px["evidence_D"]
-                if first is None:
-                    first = {"plaus": [e["index"] for e in prev["equally_plausible"]], "ncand": prev["candidates"],
-                             "dchi": prev["delta_chi2"]}
-            else:
-                chi, states, ncand = self._rank(model, M, qa, lam_a, ca, self.elements + [x["index"] for x in els],
-                                                piv, links, idx, ref, hist)
-                if not chi:
-                    rejected = {"element": None, "evidence_D": None,
-                                "why": "no intact element is loaded beyond the largest criterion it carried before"}
-                    break
-                best = min(chi, key=chi.get)
-                chi0 = _window_chi2(M, qa, lam_a, rec, idx, u_max, ref)       # no further break
-                D = float(chi[best] - chi0 + penalty) if np.isfinite(chi0) else -np.inf
-            if not D < -D_CRIT:
-                rejected = {"element": self.crit.describe_element(self.lat, best), "evidence_D": D}
-                break
-            if first is None:
-                plaus = [e for e in chi if chi[e] - chi[best] <= AMBIGUOUS_DCHI2]
-                if self.target == "link":              # the place along a segment is not claimed (see above)
-                    seg = self.lat.link_segment
-                    plaus += [e for e in chi if seg[e] == seg[best] and e not in plaus]
-                first = {"plaus": sorted(plaus, key=lambda e: chi[e]), "ncand": ncand,
-                         "dchi": {str(self._where(e)): float(chi[e] - chi[best])
-                                  for e in sorted(chi, key=chi.get)[:6]}}
-            lo, hi = float(cb[best]), float(ca[best])
-            x = {"index": int(best), "element": self.crit.describe_element(self.lat, best), "bracket": [lo, hi],
-                 "evidence_D": D, "delta_chi2_window": float(chi[best] - chi0)}
-            if prev is not None:
-                x["delta_chi2_window"] = prev["elements"][len(els)]["delta_chi2_window"]
-            if not els:                                # broke between the two samples: [c_b, c_a]
-                thr = 0.5 * (lo + hi)
-                se_b = abs(hi - lo) / np.sqrt(12.0)
-                if k == 0 or self.se_rel == 0.0:
-                    se_p = self.propagated(best, lam_b, lam_a)
-                    self.se_rel = se_p / thr if thr else 0.0
-                else:
-                    se_p = self.se_rel * thr
-                x.update(threshold=thr, bound="bracket", stderr=float(np.hypot(se_b, se_p)), se_bracket=se_b,
-                         se_params=se_p, value=thr,
-                         equivalent={"criterion": self.other, "threshold": 0.5 * (ob[best] + oa[best]),
-                                     "bracket": [float(ob[best]), float(oa[best])]})
-            else:                                      # a cascade: only bounded above (see the docstring)
-                se_p = self.se_rel * hi
-                x.update(threshold=hi, bound="upper", upper_bound=hi, lower_bound=lo, stderr=float(se_p),
-                         se_bracket=None, se_params=se_p, value=hi,
-                         equivalent={"criterion": self.other, "threshold": float(oa[best]), "bound": "upper",
-                                     "bracket": [float(ob[best]), float(oa[best])]})
-            els.append(x)
-            M, q0 = states[best]
-            if self.target == "pivot":
-                piv = piv + [int(self.lat.pivots[best])]
-            else:
-                links = links + [best]
-            qa = descend(M, q0, lam_a, OPTS).u    # settled as the rupture path settles a break
+        ctx = dict(k=k, model=model, M=M, qb=qb, qa=qa, piv=piv, links=links, cb=cb, ob=ob, hist=hist, idx=idx,
+                   ref=ref, penalty=penalty, lam_b=lam_b, lam_a=lam_a, prev=prev)
+        els, first, rejected, total = self._follow(ctx)
+        if prev is None and first is not None and LOOKAHEAD > 0:
+            els, first, rejected = self._look_ahead(ctx, els, first, rejected, total)
         if els:
             self._place_cascade(els, lam_b, lam_a)
         for x in els:
@@ -269,6 +210,127 @@ class _Greedy:
         else:
             row.update(element=None, cascade=False, equally_plausible=[], delta_chi2={}, explained_by_break=False)
         self.per_drop.append(row)
+
+    def _look_ahead(self, ctx, els, first, rejected, total):
+        """The drop's elements after comparing cascades started from other first elements.
+
+        The best single break need not start the best cascade (a weak element that breaks first and
+        overloads a neighbour explains the drop only with it).  The ``LOOKAHEAD`` next-ranked first
+        elements that pay for themselves (exact ties of the best, mirror images with the same future,
+        excepted) are followed to the end of their cascades; the one with the smallest window χ² plus
+        ln n per element is kept (the same evidence per element as a single break)."""
+        chi, _, _ = ctx["chi1"]
+        best = els[0]["index"]
+        c0, pen = ctx["chi0"], ctx["penalty"]
+        tie = lambda e, f: abs(chi[e] - chi[f]) <= 1e-6 * max(1.0, abs(chi[f]))
+        alts = []
+        for e in sorted(chi, key=chi.get):
+            if len(alts) < LOOKAHEAD and chi[e] - c0 + pen < -D_CRIT and not any(tie(e, f) for f in [best] + alts):
+                alts.append(e)
+        scores = {best: total}
+        for e in alts:
+            scores[e] = self._follow(ctx, forced=e, dry=True)[3]
+        win = min(scores, key=scores.get)
+        first = dict(first, look_ahead={str(self._where(e)): float(v - scores[best]) for e, v in scores.items()})
+        if win == best:
+            return els, first, rejected
+        els2, first2, rejected2, _ = self._follow(ctx, forced=win)
+        plaus = list(first2["plaus"]) + [e for e, v in scores.items() if e not in first2["plaus"]
+                                         and v - scores[win] <= AMBIGUOUS_DCHI2]
+        first2 = dict(first2, plaus=plaus, look_ahead=first["look_ahead"])
+        return els2, first2, rejected2
+
+    def _follow(self, ctx, forced=None, dry=False):
+        """The elements of one drop from the state ``ctx`` (see :meth:`step`), each paying for itself:
+        (elements, first-level ranking, the rejected next break, the final window χ² + penalty·elements).
+
+        ``forced``: the first element (a look-ahead alternative), else the best-ranked; ``dry``: no
+        propagated standard error (only the score is wanted)."""
+        k, model, M, qb, qa = ctx["k"], ctx["model"], ctx["M"], ctx["qb"], ctx["qa"]
+        piv, links, cb, ob, hist, idx, ref = (ctx[x] for x in ("piv", "links", "cb", "ob", "hist", "idx", "ref"))
+        penalty, lam_b, lam_a, prev = ctx["penalty"], ctx["lam_b"], ctx["lam_a"], ctx["prev"]
+        rec, u_max = self.rec, self.u_max
+        total = None
+        els, first, rejected = [], None, None
+        while len(els) < MAX_CASCADE:                  # the drop's elements: each must pay for itself
+            ca = self.values_at(M, qa, lam_a, self.crit)
+            oa = self.values_at(M, qa, lam_a, self.crit_other)
+            if prev is not None:                       # elements kept from the earlier estimation
+                if len(els) == len(prev["elements"]):
+                    rejected = prev["rejected_next"]
+                    break
+                px = prev["elements"][len(els)]
+                best = px["index"]
+                states = {best: self._broken(model, M, qa, lam_a, piv, links, best)}
+                chi, chi0, D = {best: px["delta_chi2_window"]}, 0.0, px["evidence_D"]
+                if first is None:
+                    first = {"plaus": [e["index"] for e in prev["equally_plausible"]], "ncand": prev["candidates"],
+                             "dchi": prev["delta_chi2"]}
+            else:
+                if not els and "chi1" in ctx:          # the first level is the same for every alternative
+                    chi, states, ncand = ctx["chi1"]
+                else:
+                    chi, states, ncand = self._rank(model, M, qa, lam_a, ca,
+                                                    self.elements + [x["index"] for x in els],
+                                                    piv, links, idx, ref, hist)
+                if not chi:
+                    rejected = {"element": None, "evidence_D": None,
+                                "why": "no intact element is loaded beyond the largest criterion it carried before"}
+                    break
+                best = min(chi, key=chi.get)
+                if forced is not None and not els:
+                    if forced not in chi:
+                        return [], None, None, np.inf
+                    best = forced
+                chi0 = ctx["chi0"] if not els and "chi0" in ctx else _window_chi2(M, qa, lam_a, rec, idx, u_max, ref)       # no further break
+                if not els:
+                    ctx["chi0"], ctx["chi1"] = chi0, (chi, states, ncand)
+                D = float(chi[best] - chi0 + penalty) if np.isfinite(chi0) else -np.inf
+            if not D < -D_CRIT:
+                rejected = {"element": self.crit.describe_element(self.lat, best), "evidence_D": D}
+                break
+            if first is None:
+                plaus = [e for e in chi if abs(chi[e] - chi[best]) <= AMBIGUOUS_DCHI2]
+                if self.target == "link":              # the place along a segment is not claimed (see above)
+                    seg = self.lat.link_segment
+                    plaus += [e for e in chi if seg[e] == seg[best] and e not in plaus]
+                first = {"plaus": sorted(plaus, key=lambda e: chi[e]), "ncand": ncand,
+                         "dchi": {str(self._where(e)): float(chi[e] - chi[best])
+                                  for e in sorted(chi, key=chi.get)[:6]}}
+            lo, hi = float(cb[best]), float(ca[best])
+            x = {"index": int(best), "element": self.crit.describe_element(self.lat, best), "bracket": [lo, hi],
+                 "evidence_D": D, "delta_chi2_window": float(chi[best] - chi0)}
+            if prev is not None:
+                x["delta_chi2_window"] = prev["elements"][len(els)]["delta_chi2_window"]
+            if not els:                                # broke between the two samples: [c_b, c_a]
+                thr = 0.5 * (lo + hi)
+                se_b = abs(hi - lo) / np.sqrt(12.0)
+                if dry:
+                    se_p = 0.0
+                elif k == 0 or self.se_rel == 0.0:
+                    se_p = self.propagated(best, lam_b, lam_a, None if self.elements else (M, qb))
+                    self.se_rel = se_p / thr if thr else 0.0
+                else:
+                    se_p = self.se_rel * thr
+                x.update(threshold=thr, bound="bracket", stderr=float(np.hypot(se_b, se_p)), se_bracket=se_b,
+                         se_params=se_p, value=thr,
+                         equivalent={"criterion": self.other, "threshold": 0.5 * (ob[best] + oa[best]),
+                                     "bracket": [float(ob[best]), float(oa[best])]})
+            else:                                      # a cascade: only bounded above (see the docstring)
+                se_p = self.se_rel * hi
+                x.update(threshold=hi, bound="upper", upper_bound=hi, lower_bound=lo, stderr=float(se_p),
+                         se_bracket=None, se_params=se_p, value=hi,
+                         equivalent={"criterion": self.other, "threshold": float(oa[best]), "bound": "upper",
+                                     "bracket": [float(ob[best]), float(oa[best])]})
+            els.append(x)
+            total = float(chi[best]) + penalty * len(els)
+            M, q0 = states[best]
+            if self.target == "pivot":
+                piv = piv + [int(self.lat.pivots[best])]
+            else:
+                links = links + [best]
+            qa = descend(M, q0, lam_a, OPTS).u    # settled as the rupture path settles a break
+        return els, first, rejected, total
 
     def _place_cascade(self, els, lam_b, lam_a):
         """Model thresholds of the later elements of a cascade: inside (criterion just before, just after
@@ -301,8 +363,11 @@ class _Greedy:
         d = self.crit.describe_element(self.lat, e)
         return d["node"] if d["kind"] == "pivot" else f"{d['segment'][0]}-{d['segment'][1]}#{d['link_in_segment']}"
 
-    def propagated(self, e, lam_b, lam_a):
-        """First-order standard error of the criterion of element e at the drop from cov(a, b, s)."""
+    def propagated(self, e, lam_b, lam_a, intact=None):
+        """First-order standard error of the criterion of element e at the drop from cov(a, b, s).
+
+        ``intact`` = (M, q at λ_b) when nothing is broken yet: the elastic sheet's state at the perturbed
+        parameters is then Newton's from that state (the same branch; no path from λ = 0 per column)."""
         if self.cov is None:
             return 0.0
         lam_m = 0.5 * (lam_b + lam_a)
@@ -312,6 +377,14 @@ class _Greedy:
             vals = []
             for sgn in (1, -1):
                 th = {**self.theta, nm: self.theta[nm] + sgn * h}
+                if intact is not None:
+                    M0, q0 = intact
+                    M, _ = anchor_free_fragments(self.model(th), M0.positions(q0, lam_b))
+                    r = equilibrium(M, q0, lam_b, OPTS) if M.n == M0.n else None
+                    if r is not None and r.status is Status.CONVERGED:
+                        r = advance(M, r.u, lam_b, lam_m, OPTS, last=r)
+                        vals.append(self.values_at(M, r.u, lam_m, self.crit)[e])
+                        continue
                 M, qb, qa, _ = self.states(self.model(th), lam_b, lam_a)
                 r = equilibrium(M, qb, lam_m, OPTS)
                 vals.append(self.values_at(M, r.u, lam_m, self.crit)[e])
