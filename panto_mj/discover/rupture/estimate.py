@@ -46,6 +46,21 @@ links on axial strain, –):
    too: which link along a segment broke changes only the bending and pivot
    torques at the segment's ends, which the fitted b, s pin too loosely to
    claim it (the report names the segment).
+   **Force only: a beam over the drops.**  Without positions the window of
+   one drop rarely tells the element that broke from a near-equivalent one,
+   and an early wrong pick conditions every later one (on the 12×2 Weibull
+   sheet rec_44 the greedy reading ended at χ²/dof 11.6 while the true
+   elements, or any mirror image of them, fit at 1.04).  The drops are then
+   read by :func:`panto_mj.discover.rupture.greedy.beam`: ``BEAM_WIDTH``
+   (3) hypotheses are kept drop by drop, each continued by its greedy
+   cascade and by the cascades started from its ``BEAM_ALTERNATIVES`` (4)
+   next-ranked first elements that pay for themselves (a weak element that
+   breaks first and overloads a neighbour is not the best single break),
+   scored by the sum of their window χ² plus ln n per element; every
+   hypothesis is then fitted on the whole curve (step 5's prescribed-break
+   fit) and the smallest χ² wins.  The fitted alternatives are reported
+   (``hypotheses``, with their Δχ² to the chosen one).  With positions the
+   greedy reading is kept (it names the elements; the beam would cost 3–5×).
 4. **Threshold.**  The first element of an event broke between the two
    samples, so its threshold lies in [c_b, c_a]: the estimate is the middle,
    its standard error the bracket's width/√12 (uniform within the bracket)
@@ -98,7 +113,7 @@ from ...model.params import ModelSpec
 from ..selection import D_CRIT, evidence
 from .drops import K_DROP, detect_drops
 from .effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
-from .greedy import _FWD_TOL_MM, AMBIGUOUS_DCHI2, CAND_WITHIN, WINDOW, _Greedy, counts
+from .greedy import _FWD_TOL_MM, AMBIGUOUS_DCHI2, CAND_WITHIN, WINDOW, _Greedy, beam, counts
 
 __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
            "WINDOW", "TARGETS", "RUPTURE_NFEV"]
@@ -106,6 +121,8 @@ __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_W
 RUPTURE_NFEV = 2        # least-squares iterations of the final fit through the rupture path (finite differences)
 PRESCRIBED_NFEV = 12    # least-squares iterations of the whole-curve fit with the breaks prescribed at the drops
 PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
+BEAM_WIDTH = 3          # force only: hypotheses kept drop by drop (greedy.beam), each then fitted on the whole curve
+BEAM_ALTERNATIVES = 4   # force only: next-ranked first elements whose cascades are followed at each drop
 JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (after its prescribed-break fit)
 TARGETS = (("pivot", "angle", "torque"), ("link", "strain", "force"))
 
@@ -166,26 +183,36 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None, intact=
         intact = _intact_fit(pre)
     theta = {k: intact.params[k] for k in ("a", "b", "s")}
     cov = _cov(intact)
-    best = None
+    best, fitted = None, {}
+    width, n_alt = (1, 0) if rec.xy is not None and rec.tracked_nodes else (BEAM_WIDTH, BEAM_ALTERNATIVES)
     for rnd in range(PASSES):
-        g = _Greedy(rec, drops, theta, cov, target, crit, other)
-        for k, d in enumerate(drops):
-            g.step(k, d)
-            row = g.per_drop[-1]
-            say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
-                + (", ".join(str(g._where(x["index"])) for x in row["elements"])
-                   + f" ({len(row['equally_plausible'])} equally plausible)" if row["elements"]
-                   else "no break pays for it"))
-        if not g.elements:
+        if width == 1 and n_alt == 0:
+            g = _Greedy(rec, drops, theta, cov, target, crit, other)
+            for k, d in enumerate(drops):
+                g.step(k, d)
+                say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
+                    + _said(g, g.per_drop[-1]))
+            hyps = [g]
+        else:
+            hyps = beam(rec, drops, theta, cov, target, crit, other, width, n_alt)
+            for j, h in enumerate(hyps):
+                say(f"{target} rupture (pass {rnd + 1}): hypothesis {j + 1} of the beam (window χ² + ln n per "
+                    f"element {h.score:.1f}): " + "; ".join(f"drop {r['drop']} → {_said(h, r)}" for r in h.per_drop))
+        hyps = [h for h in hyps if h.elements]
+        if not hyps:
             raise ValueError(f"no {target} break pays for itself at any of the {len(drops)} drops "
                              f"(evidence D ≥ −{D_CRIT:g} for each)")
-        if best is not None and _events(best[0]) == _events(g):
-            break                                  # the same breaks at the same drops: the same whole-curve fit
-        say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops")
-        whole = _prescribed_fit([rec], [], g, theta, {}, PRESCRIBED_NFEV)
-        if best is None or whole.chi2 < best[1].chi2:
-            best = (g, whole, rnd + 1)
-        theta = {k: whole.params[k] for k in ("a", "b", "s")}
+        new = [h for h in hyps if tuple(_events(h)) not in fitted]
+        if not new:
+            break                                  # the same breaks at the same drops: the same whole-curve fits
+        for j, h in enumerate(new):
+            say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops"
+                + (f" (hypothesis {hyps.index(h) + 1})" if len(hyps) > 1 else ""))
+            whole = _prescribed_fit([rec], [], h, theta, {}, PRESCRIBED_NFEV)
+            fitted[tuple(_events(h))] = whole
+            if best is None or whole.chi2 < best[1].chi2:
+                best = (h, whole, rnd + 1)
+        theta = {k: best[1].params[k] for k in ("a", "b", "s")}
     g0, whole, rnd = best
     theta = {k: whole.params[k] for k in ("a", "b", "s")}
     # the thresholds at the fitted a, b, s: brackets, bounds and model values of the same elements
@@ -194,11 +221,22 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None, intact=
         g.step(k, d)
     info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP,
             "positions": g.positions, "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd,
-            "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop)}
+            "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop),
+            "hypotheses": [{"elements": [[g._where(e) for e in ev] for ev in evs], "chi2": float(w.chi2),
+                            "delta_chi2": float(w.chi2 - whole.chi2)}
+                           for evs, w in sorted(fitted.items(), key=lambda kv: kv[1].chi2)]}
     eff = FoundRupture(target, crit, g.elements, g.values, info)
     say(f"{target} rupture: whole-curve fit through the rupture path, thresholds held")
     res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
     return {"effect": eff, "res": res, "intact": intact, "drops": drops}
+
+
+def _said(g, row):
+    """One drop of an estimation in words (progress lines)."""
+    if not row["elements"]:
+        return "no break pays for it"
+    return (", ".join(str(g._where(x["index"])) for x in row["elements"])
+            + f" ({len(row['equally_plausible'])} equally plausible)")
 
 
 def _events(g):

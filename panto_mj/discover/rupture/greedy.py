@@ -10,6 +10,8 @@ reproduce it are computed.
 """
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from ...identify.forward import ForwardError
@@ -24,7 +26,7 @@ from ...solve.solvers import Status
 from ..selection import D_CRIT
 from .effect import NEVER, FoundRupture, fixed_thresholds
 
-__all__ = ["Greedy", "counts", "CAND_WITHIN", "CAND_WITHIN_XY", "SCREEN", "SCREEN_SAMPLES", "AMBIGUOUS_DCHI2",
+__all__ = ["Greedy", "beam", "counts", "CAND_WITHIN", "CAND_WITHIN_XY", "SCREEN", "SCREEN_SAMPLES", "AMBIGUOUS_DCHI2",
            "WINDOW", "MAX_CANDIDATES", "MAX_CASCADE", "LOOKAHEAD"]
 
 CAND_WITHIN = 0.15      # candidates: criterion within this fraction of the largest at the drop (force only)
@@ -166,7 +168,9 @@ class _Greedy:
         chi = {e: _window_chi2(*states[e], lam_a, self.rec, idx, self.u_max, ref) for e in cand}
         return chi, states, len(states)
 
-    def step(self, k, d):
+    def context(self, k, d):
+        """The state of drop k on the model as broken so far: the path to the sample before the drop (one
+        solve shared by every candidate element), criteria before/after, the window, the reference."""
         rec, u_max = self.rec, self.u_max
         lam_b, lam_a = d.u_before_mm / u_max, d.u_after_mm / u_max
         model = self.model()
@@ -181,11 +185,54 @@ class _Greedy:
         ref = (d.before, *_observed(M, qb, lam_b, nodes))
         penalty = float(np.log(max(self.n_res, 2)))
         prev = self.fixed[k] if self.fixed is not None else None
-        ctx = dict(k=k, model=model, M=M, qb=qb, qa=qa, piv=piv, links=links, cb=cb, ob=ob, hist=hist, idx=idx,
-                   ref=ref, penalty=penalty, lam_b=lam_b, lam_a=lam_a, prev=prev)
+        return dict(k=k, model=model, M=M, qb=qb, qa=qa, piv=piv, links=links, cb=cb, ob=ob, hist=hist, idx=idx,
+                    ref=ref, penalty=penalty, lam_b=lam_b, lam_a=lam_a, prev=prev)
+
+    def step(self, k, d):
+        ctx = self.context(k, d)
         els, first, rejected, total = self._follow(ctx)
-        if prev is None and first is not None and LOOKAHEAD > 0:
+        if ctx["prev"] is None and first is not None and LOOKAHEAD > 0:
             els, first, rejected = self._look_ahead(ctx, els, first, rejected, total)
+        self.commit(ctx, d, els, first, rejected)
+
+    def options(self, ctx, n_alt):
+        """[(elements, first-level ranking, rejected, score)] of drop ctx: the greedy cascade and those
+        started from the ``n_alt`` next-ranked first elements that pay for themselves (exact ties of an
+        earlier one, mirror images with the same future, excepted); score = window χ² + ln n per element
+        (the window χ² without a further break when none pays)."""
+        els, first, rejected, total = self._follow(ctx)
+        if total is None:
+            total = ctx.get("chi0")
+            if total is None:
+                total = _window_chi2(ctx["M"], ctx["qa"], ctx["lam_a"], self.rec, ctx["idx"], self.u_max, ctx["ref"])
+        out = [(els, first, rejected, float(total))]
+        if first is None or n_alt <= 0:
+            return out
+        chi, _, _ = ctx["chi1"]
+        best = els[0]["index"]
+        c0, pen = ctx["chi0"], ctx["penalty"]
+        tie = lambda e, f: abs(chi[e] - chi[f]) <= 1e-6 * max(1.0, abs(chi[f]))
+        alts = []
+        for e in sorted(chi, key=chi.get):
+            if len(alts) < n_alt and chi[e] - c0 + pen < -D_CRIT and not any(tie(e, f) for f in [best] + alts):
+                alts.append(e)
+        for e in alts:
+            o = self._follow(ctx, forced=e)
+            if o[0]:
+                out.append((o[0], o[1], o[2], float(o[3])))
+        return out
+
+    def clone(self):
+        """A copy that can take other elements at the next drops (a hypothesis of a beam search)."""
+        c = copy.copy(self)
+        c.elements, c.values, c.se, c.per_drop = list(self.elements), list(self.values), list(self.se), \
+            list(self.per_drop)
+        return c
+
+    def commit(self, ctx, d, els, first, rejected):
+        """Break the drop's elements ``els`` (thresholds placed, report row appended)."""
+        k, prev, idx = ctx["k"], ctx["prev"], ctx["idx"]
+        lam_b, lam_a = ctx["lam_b"], ctx["lam_a"]
         if els:
             self._place_cascade(els, lam_b, lam_a)
         for x in els:
@@ -207,6 +254,8 @@ class _Greedy:
             row.update(candidates=first["ncand"], cascade=len(els) > 1,
                        equally_plausible=[self.crit.describe_element(self.lat, e) for e in plaus],
                        delta_chi2=first["dchi"])
+            if "look_ahead" in first:
+                row["look_ahead"] = first["look_ahead"]
         else:
             row.update(element=None, cascade=False, equally_plausible=[], delta_chi2={}, explained_by_break=False)
         self.per_drop.append(row)
@@ -406,6 +455,34 @@ def _n_residuals(rec):
         n += int(np.isfinite(np.asarray(rec.xy, float)).sum())
     return n
 
+
+
+def beam(rec, drops, theta, cov, target, criterion, other, width, n_alt, others=()):
+    """Drop-by-drop estimation keeping the ``width`` best hypotheses (a beam search over the elements).
+
+    At each drop every hypothesis is continued by its greedy cascade and by those started from its
+    ``n_alt`` next-ranked first elements (:meth:`_Greedy.options`); a hypothesis is scored by the sum over
+    the drops of its window χ² plus ln n per broken element, and the ``width`` best are kept (hypotheses
+    with the same score to 1e-6, mirror images, count once).  Returns the hypotheses (``_Greedy``
+    objects, ``.score`` set), best first.  ``width`` = 1, ``n_alt`` = 0 is the greedy reading."""
+    h0 = _Greedy(rec, drops, theta, cov, target, criterion, other, others=others)
+    h0.score = 0.0
+    hyps = [h0]
+    for k, d in enumerate(drops):
+        children = []
+        for h in hyps:
+            ctx = h.context(k, d)
+            for els, first, rejected, sc in h.options(ctx, n_alt):
+                c = h.clone()
+                c.commit(ctx, d, els, first, rejected)
+                c.score = h.score + sc
+                children.append(c)
+        children.sort(key=lambda c: c.score)
+        hyps = []
+        for c in children:
+            if len(hyps) < width and not any(abs(c.score - h.score) <= 1e-6 * max(1.0, abs(h.score)) for h in hyps):
+                hyps.append(c)
+    return hyps
 
 
 Greedy = _Greedy
