@@ -124,7 +124,7 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
     say(f"refitting {len(refit)} leading candidates with every parameter free: "
         + ", ".join(t.label for t in refit))
     pool = run_tasks(refit, jobs, say)
-    rup, rskip = rupture_candidates(recs, say)      # only when the recording shows force drops
+    rup, rskip = rupture_candidates(recs, say, jobs)  # only when the recording shows force drops
     return screen, pool + rup, skipped + rskip
 
 

@@ -336,8 +336,12 @@ def _fit_through(recs, effects, start, max_nfev, fixed=None):
     return res
 
 
-def rupture_candidates(recs, progress=None):
-    """(pool entries, skipped rows) of the rupture candidates of a diagnosis (σ already set on ``recs``)."""
+def rupture_candidates(recs, progress=None, jobs=None):
+    """(pool entries, skipped rows) of the rupture candidates of a diagnosis (σ already set on ``recs``).
+
+    ``jobs``: an :class:`~panto_mj.parallel.executor.Executor` or a number of local processes; with more
+    than one the two targets (pivot, link) are estimated side by side after their shared intact fit
+    (the same computations as one after the other: the results do not depend on the worker count)."""
     if len(recs) != 1:
         why = "rupture is estimated on one recording (each specimen breaks its own way)"
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
@@ -349,18 +353,47 @@ def rupture_candidates(recs, progress=None):
     if not drops:
         why = (f"no force drop (no loading step with a force fall beyond {K_DROP:g}·√2·σ_R): nothing broke")
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
-    pool, intact = [], None
+    from ...parallel.executor import Executor, LocalExecutor
+    parallel = isinstance(jobs, Executor) or (jobs is not None and int(jobs) > 1)
+    intact = None
+    if parallel:
+        pre = _truncate(rec, drops[0].before + 1)
+        if np.isfinite(pre.R_N).sum() >= 10:
+            (progress or (lambda t: None))(f"rupture: intact fit on the {drops[0].before + 1} samples before "
+                                           f"the first drop; then the pivot and link targets side by side")
+            try:
+                with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore", LinAlgWarning)
+                    intact = _intact_fit(pre)
+            except SOLVE_ERRORS:
+                intact = None
+    if parallel and intact is not None:
+        ex = jobs if isinstance(jobs, Executor) else LocalExecutor(2)
+        pool = ex.map(_target_entry, [(rec, target, crit, intact) for target, crit, _ in TARGETS])
+        for e in pool:
+            e.pop("_intact", None)
+        return pool, []
+    pool = []
     for target, crit, _ in TARGETS:
-        name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
-        try:
-            with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
-                warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
-                out = estimate_rupture(rec, target, crit, progress, intact=intact)
-            intact = out["intact"]                 # one intact fit serves both targets
-            pool.append({"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"]})
-        except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
-            pool.append({"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"})
+        entry = _target_entry((rec, target, crit, intact), progress)
+        pool.append(entry)
+        got = entry.pop("_intact", None)
+        intact = got if got is not None else intact      # one intact fit serves both targets
     return pool, []
+
+
+def _target_entry(args, progress=None) -> dict:
+    """The pool entry of one rupture target: (rec, target, criterion, intact fit or None) → dict."""
+    rec, target, crit, intact = args
+    name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
+    try:
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
+            out = estimate_rupture(rec, target, crit, progress, intact=intact)
+        return {"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"],
+                "_intact": out["intact"]}
+    except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
+        return {"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"}
 
 
 def rupture_task_fit(task) -> dict:

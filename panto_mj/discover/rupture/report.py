@@ -9,7 +9,9 @@ of each break, and the elements equally plausible with it (the ambiguity,
 stated in words: without positions, mirror-image elements give the same
 drop; within a cascade the data fix the set of elements, not their order).
 The block counts the drops, the events (drops a break explains) and the
-broken elements.  See :mod:`panto_mj.discover.rupture` for how they are found.
+broken elements; on force-only recordings it lists the sequences of breaks
+the beam over the drops kept (``hypotheses``: elements per drop, whole-curve
+χ² and Δχ² to the chosen one).  See :mod:`panto_mj.discover.rupture` for how they are found.
 """
 from __future__ import annotations
 
@@ -28,6 +30,8 @@ def rupture_report(entry, effect) -> dict:
             "n_drops": len(drops), "n_events": len(ev), "n_elements": sum(len(d["elements"]) for d in ev),
             "n_cascades": sum(1 for d in ev if len(d["elements"]) > 1),
             "unexplained_drops": [d["drop"] for d in drops if not d.get("elements")],
+            # force only: the sequences of breaks the beam kept, each fitted on the whole curve (Δχ² to the chosen)
+            "hypotheses": info.get("hypotheses", []),
             "criterion_note": (f"with the linear laws of Eqs. 2–3 the {info.get('criterion')} criterion and "
                                f"its equivalent ({ev[0]['equivalent']['criterion']}) predict the same breaks; "
                                f"each drop lists the equivalent threshold") if ev else "",
