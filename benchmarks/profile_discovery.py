@@ -2,7 +2,8 @@
 
     python benchmarks/profile_discovery.py CASE [--out prof.pstats] [--seconds N]
 
-CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``cycle12x2`` (a 12×2 cycle with pivot
+CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``rec_NN`` (a concealed recording of
+data/concealed/, e.g. the 12×2 rupture sheet rec_45), ``cycle12x2`` (a 12×2 cycle with pivot
 plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions), ``dyn4x1`` (a dynamic
 ramp-and-hold of a 4×1 sheet with pivot friction, force only).  Runs ``diagnose`` on one
 worker (jobs=1, so the profile sees every fit).  ``--seconds N`` stops the run after N s (SIGALRM)
@@ -43,7 +44,9 @@ def case(name):
                                    u, seed=11, description="12x2 cycle: pivot plasticity + weak pivot 16")
     if name == "dyn4x1":
         return dynamic_case()
-    raise SystemExit(f"unknown case {name!r}: real, cycle12x2 or dyn4x1")
+    if name.startswith("rec_"):
+        return read_recording(ROOT / "data" / "concealed" / name)
+    raise SystemExit(f"unknown case {name!r}: real, cycle12x2, dyn4x1 or a concealed recording rec_NN")
 
 
 def dynamic_case(tau_f=0.01, seed=0):

@@ -46,6 +46,21 @@ links on axial strain, –):
    too: which link along a segment broke changes only the bending and pivot
    torques at the segment's ends, which the fitted b, s pin too loosely to
    claim it (the report names the segment).
+   **Force only: a beam over the drops.**  Without positions the window of
+   one drop rarely tells the element that broke from a near-equivalent one,
+   and an early wrong pick conditions every later one (on the 12×2 Weibull
+   sheet rec_44 the greedy reading ended at χ²/dof 11.6 while the true
+   elements, or any mirror image of them, fit at 1.04).  The drops are then
+   read by :func:`panto_mj.discover.rupture.greedy.beam`: ``BEAM_WIDTH``
+   (3) hypotheses are kept drop by drop, each continued by its greedy
+   cascade and by the cascades started from its ``BEAM_ALTERNATIVES`` (4)
+   next-ranked first elements that pay for themselves (a weak element that
+   breaks first and overloads a neighbour is not the best single break),
+   scored by the sum of their window χ² plus ln n per element; every
+   hypothesis is then fitted on the whole curve (step 5's prescribed-break
+   fit) and the smallest χ² wins.  The fitted alternatives are reported
+   (``hypotheses``, with their Δχ² to the chosen one).  With positions the
+   greedy reading is kept (it names the elements; the beam would cost 3–5×).
 4. **Threshold.**  The first element of an event broke between the two
    samples, so its threshold lies in [c_b, c_a]: the estimate is the middle,
    its standard error the bracket's width/√12 (uniform within the bracket)
@@ -76,7 +91,10 @@ links on axial strain, –):
    every other candidate, with one parameter per broken element.  The
    numbers of drops, events and broken elements are reported.  Steps 3–5
    run twice (``PASSES``): the second time from the whole-curve a, b, s, which
-   the drop sizes pin better than the samples before the first drop.
+   the drop sizes pin better than the samples before the first drop (when the
+   second pass names the same elements at the same drops, its whole-curve fit
+   would be the first one's — same prescribed breaks, started at its optimum —
+   and is not run again).  The intact fit is shared by the two targets.
 """
 from __future__ import annotations
 
@@ -95,7 +113,7 @@ from ...model.params import ModelSpec
 from ..selection import D_CRIT, evidence
 from .drops import K_DROP, detect_drops
 from .effect import RUPTURE_NAMES, FoundRupture, fixed_thresholds, is_rupture
-from .greedy import _FWD_TOL_MM, AMBIGUOUS_DCHI2, CAND_WITHIN, WINDOW, _Greedy, counts
+from .greedy import _FWD_TOL_MM, AMBIGUOUS_DCHI2, CAND_WITHIN, WINDOW, _Greedy, beam, counts
 
 __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_WITHIN", "AMBIGUOUS_DCHI2",
            "WINDOW", "TARGETS", "RUPTURE_NFEV"]
@@ -103,6 +121,8 @@ __all__ = ["rupture_candidates", "estimate_rupture", "rupture_task_fit", "CAND_W
 RUPTURE_NFEV = 2        # least-squares iterations of the final fit through the rupture path (finite differences)
 PRESCRIBED_NFEV = 12    # least-squares iterations of the whole-curve fit with the breaks prescribed at the drops
 PASSES = 2              # drop-by-drop estimation from the intact fit, then again from the whole-curve fit
+BEAM_WIDTH = 3          # force only: hypotheses kept drop by drop (greedy.beam), each then fitted on the whole curve
+BEAM_ALTERNATIVES = 4   # force only: next-ranked first elements whose cascades are followed at each drop
 JOINT_RUPTURE_NFEV = 2  # the same in a joint refit with another effect (after its prescribed-break fit)
 TARGETS = (("pivot", "angle", "torque"), ("link", "strain", "force"))
 
@@ -138,9 +158,11 @@ def _cov(res):
     return C * np.outer(sd, sd)
 
 
-def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict:
+def estimate_rupture(rec, target="pivot", criterion=None, progress=None, intact=None) -> dict:
     """Estimate the rupture of one recording (σ in ``rec.sigma``) for one target (see the module docstring).
 
+    ``intact``: the intact fit of the same recording (the ``'intact'`` of an earlier call, e.g. for the
+    other target: the samples before the first drop do not depend on the target), else fitted here.
     Returns {'effect': FoundRupture, 'res': FitResult (whole curve, thresholds held), 'intact': FitResult
     (pre-drop samples), 'drops': [Drop]}; raises ValueError when the recording has no drop.
     """
@@ -156,28 +178,41 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
     if np.isfinite(pre.R_N).sum() < 10:
         raise ValueError(f"only {np.isfinite(pre.R_N).sum()} force samples before the first drop "
                          f"(u = {drops[0].u_after_mm:.4g} mm): too few to fit the intact sheet")
-    say(f"{target} rupture: intact fit on the {drops[0].before + 1} samples before the first drop")
-    intact = _intact_fit(pre)
+    if intact is None:
+        say(f"{target} rupture: intact fit on the {drops[0].before + 1} samples before the first drop")
+        intact = _intact_fit(pre)
     theta = {k: intact.params[k] for k in ("a", "b", "s")}
     cov = _cov(intact)
-    best = None
+    best, fitted = None, {}
+    width, n_alt = (1, 0) if rec.xy is not None and rec.tracked_nodes else (BEAM_WIDTH, BEAM_ALTERNATIVES)
     for rnd in range(PASSES):
-        g = _Greedy(rec, drops, theta, cov, target, crit, other)
-        for k, d in enumerate(drops):
-            g.step(k, d)
-            row = g.per_drop[-1]
-            say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
-                + (", ".join(str(g._where(x["index"])) for x in row["elements"])
-                   + f" ({len(row['equally_plausible'])} equally plausible)" if row["elements"]
-                   else "no break pays for it"))
-        if not g.elements:
+        if width == 1 and n_alt == 0:
+            g = _Greedy(rec, drops, theta, cov, target, crit, other)
+            for k, d in enumerate(drops):
+                g.step(k, d)
+                say(f"{target} rupture (pass {rnd + 1}): drop {k + 1} at u = {d.u_after_mm:.4g} mm → "
+                    + _said(g, g.per_drop[-1]))
+            hyps = [g]
+        else:
+            hyps = beam(rec, drops, theta, cov, target, crit, other, width, n_alt)
+            for j, h in enumerate(hyps):
+                say(f"{target} rupture (pass {rnd + 1}): hypothesis {j + 1} of the beam (window χ² + ln n per "
+                    f"element {h.score:.1f}): " + "; ".join(f"drop {r['drop']} → {_said(h, r)}" for r in h.per_drop))
+        hyps = [h for h in hyps if h.elements]
+        if not hyps:
             raise ValueError(f"no {target} break pays for itself at any of the {len(drops)} drops "
                              f"(evidence D ≥ −{D_CRIT:g} for each)")
-        say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops")
-        whole = _prescribed_fit([rec], [], g, theta, {}, PRESCRIBED_NFEV)
-        if best is None or whole.chi2 < best[1].chi2:
-            best = (g, whole, rnd + 1)
-        theta = {k: whole.params[k] for k in ("a", "b", "s")}
+        new = [h for h in hyps if tuple(_events(h)) not in fitted]
+        if not new:
+            break                                  # the same breaks at the same drops: the same whole-curve fits
+        for j, h in enumerate(new):
+            say(f"{target} rupture (pass {rnd + 1}): whole-curve fit with the breaks at the drops"
+                + (f" (hypothesis {hyps.index(h) + 1})" if len(hyps) > 1 else ""))
+            whole = _prescribed_fit([rec], [], h, theta, {}, PRESCRIBED_NFEV)
+            fitted[tuple(_events(h))] = whole
+            if best is None or whole.chi2 < best[1].chi2:
+                best = (h, whole, rnd + 1)
+        theta = {k: best[1].params[k] for k in ("a", "b", "s")}
     g0, whole, rnd = best
     theta = {k: whole.params[k] for k in ("a", "b", "s")}
     # the thresholds at the fitted a, b, s: brackets, bounds and model values of the same elements
@@ -186,11 +221,27 @@ def estimate_rupture(rec, target="pivot", criterion=None, progress=None) -> dict
         g.step(k, d)
     info = {"drops": g.per_drop, "stderr_per_element": g.se, "criterion": crit, "k_drop": K_DROP,
             "positions": g.positions, "intact_fit": {k: intact.params[k] for k in ("a", "b", "s")}, "passes": rnd,
-            "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop)}
+            "parameters_used": dict(theta), "intact_samples": int(drops[0].before + 1), **counts(g.per_drop),
+            "hypotheses": [{"elements": [[g._where(e) for e in ev] for ev in evs], "chi2": float(w.chi2),
+                            "delta_chi2": float(w.chi2 - whole.chi2)}
+                           for evs, w in sorted(fitted.items(), key=lambda kv: kv[1].chi2)]}
     eff = FoundRupture(target, crit, g.elements, g.values, info)
     say(f"{target} rupture: whole-curve fit through the rupture path, thresholds held")
     res = _fit_through([rec], [eff], theta, RUPTURE_NFEV)
     return {"effect": eff, "res": res, "intact": intact, "drops": drops}
+
+
+def _said(g, row):
+    """One drop of an estimation in words (progress lines)."""
+    if not row["elements"]:
+        return "no break pays for it"
+    return (", ".join(str(g._where(x["index"])) for x in row["elements"])
+            + f" ({len(row['equally_plausible'])} equally plausible)")
+
+
+def _events(g):
+    """The broken elements per drop of a drop-by-drop estimation (what its whole-curve fit prescribes)."""
+    return [tuple(x["index"] for x in d["elements"]) for d in g.per_drop]
 
 
 def _intact_fit(pre, keep=4):
@@ -285,8 +336,12 @@ def _fit_through(recs, effects, start, max_nfev, fixed=None):
     return res
 
 
-def rupture_candidates(recs, progress=None):
-    """(pool entries, skipped rows) of the rupture candidates of a diagnosis (σ already set on ``recs``)."""
+def rupture_candidates(recs, progress=None, jobs=None):
+    """(pool entries, skipped rows) of the rupture candidates of a diagnosis (σ already set on ``recs``).
+
+    ``jobs``: an :class:`~panto_mj.parallel.executor.Executor` or a number of local processes; with more
+    than one the two targets (pivot, link) are estimated side by side after their shared intact fit
+    (the same computations as one after the other: the results do not depend on the worker count)."""
     if len(recs) != 1:
         why = "rupture is estimated on one recording (each specimen breaks its own way)"
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
@@ -302,17 +357,47 @@ def rupture_candidates(recs, progress=None):
     if not drops:
         why = (f"no force drop (no loading step with a force fall beyond {K_DROP:g}·√2·σ_R): nothing broke")
         return [], [{"name": n, "skipped": why} for n in RUPTURE_NAMES]
+    from ...parallel.executor import Executor, LocalExecutor
+    parallel = isinstance(jobs, Executor) or (jobs is not None and int(jobs) > 1)
+    intact = None
+    if parallel:
+        pre = _truncate(rec, drops[0].before + 1)
+        if np.isfinite(pre.R_N).sum() >= 10:
+            (progress or (lambda t: None))(f"rupture: intact fit on the {drops[0].before + 1} samples before "
+                                           f"the first drop; then the pivot and link targets side by side")
+            try:
+                with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore", LinAlgWarning)
+                    intact = _intact_fit(pre)
+            except SOLVE_ERRORS:
+                intact = None
+    if parallel and intact is not None:
+        ex = jobs if isinstance(jobs, Executor) else LocalExecutor(2)
+        pool = ex.map(_target_entry, [(rec, target, crit, intact) for target, crit, _ in TARGETS])
+        for e in pool:
+            e.pop("_intact", None)
+        return pool, []
     pool = []
     for target, crit, _ in TARGETS:
-        name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
-        try:
-            with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
-                warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
-                out = estimate_rupture(rec, target, crit, progress)
-            pool.append({"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"]})
-        except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
-            pool.append({"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"})
+        entry = _target_entry((rec, target, crit, intact), progress)
+        pool.append(entry)
+        got = entry.pop("_intact", None)
+        intact = got if got is not None else intact      # one intact fit serves both targets
     return pool, []
+
+
+def _target_entry(args, progress=None) -> dict:
+    """The pool entry of one rupture target: (rec, target, criterion, intact fit or None) → dict."""
+    rec, target, crit, intact = args
+    name = "pivot_rupture" if target == "pivot" else "fiber_rupture"
+    try:
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", LinAlgWarning)   # mechanisms of a broken sheet: descent handles them
+            out = estimate_rupture(rec, target, crit, progress, intact=intact)
+        return {"label": name, "names": [name], "effects": [out["effect"]], "res": out["res"],
+                "_intact": out["intact"]}
+    except (ValueError, RuntimeError, *SOLVE_ERRORS) as exc:
+        return {"label": name, "names": [name], "effects": [], "error": f"{type(exc).__name__}: {exc}"}
 
 
 def rupture_task_fit(task) -> dict:
