@@ -63,3 +63,30 @@ def test_grid_start_finds_a_strong_pivot_compliance_the_default_start_misses():
     assert abs(res.params["k_pivot"] - 0.1) < 3 * res.stderr["k_pivot"] + 0.01
     default = fit([rec], spec, max_nfev=20)               # Eq. 16 path with k_p = 30 N/mm
     assert default.chi2 > res.chi2
+
+
+def test_bounded_search_of_a_history_model_keeps_the_same_starts_and_solves_less(monkeypatch):
+    """The bound (misfit so far ≥ the keep-th best complete χ²) abandons solves, never changes the result."""
+    import panto_mj.solve.history as history
+    u, t = cycle(n=12, hold=0)
+    spec = ModelSpec(LAT, u_max=12.0, effects=[PivotPlasticity()])
+    rec = synthetic_recording(spec, {**BASE, "psi_y": 0.15}, u, seed=5, t_s=t)
+    starts = grid_starts(spec, [BASE])
+    calls = {"n": 0}
+    newton = history._newton
+
+    def counted(*a, **k):
+        calls["n"] += 1
+        return newton(*a, **k)
+    monkeypatch.setattr(history, "_newton", counted)
+    sigma = {"R_N": 0.002, "xy_mm": 0.05}
+    out = {}
+    for bound in (False, True):
+        calls["n"] = 0
+        out[bound] = (search([rec], spec, starts, sigma, keep=2, bound=bound), calls["n"])
+    (full, n_full), (cut, n_cut) = out[False], out[True]
+    assert len(full) == 2
+    assert [c for c, _ in cut] == pytest.approx([c for c, _ in full], rel=1e-9)
+    for (_, a), (_, b) in zip(cut, full):
+        assert a == pytest.approx(b, rel=1e-9)
+    assert n_cut < 0.8 * n_full, (n_cut, n_full)

@@ -184,7 +184,7 @@ class Forward:
         self._last_tangent = base
         return Sensitivity(names, dR, dxy, dstates)
 
-    def predict(self, theta: dict, warm: Prediction | None = None) -> Prediction:
+    def predict(self, theta: dict, warm: Prediction | None = None, monitor=None) -> Prediction:
         """Channels at the recording's samples for parameters ``theta`` (dict, units of ModelSpec).
 
         ``warm``, a prediction at nearby parameters, seeds every Newton solve;
@@ -195,11 +195,14 @@ class Forward:
         instead when that is expected to be closer (distance d in the fit's
         coordinates: d_last ≤ :data:`EXTRAPOLATE_UP_TO` and d_last² < d_warm).
         Only the seeds change: the solution is the same to the solver's tolerance.
+
+        ``monitor`` (history models only; ignored by path-independent ones): called after each sample,
+        see :func:`panto_mj.solve.history.solve_history` (it may abandon the solve).
         """
         model = self.spec.build(theta)
         warm = self._seed(theta, warm)
         if self.spec.stateful:
-            pred = solve_history(model, self.rec, warm)
+            pred = solve_history(model, self.rec, warm, monitor=monitor)
             pred.theta = {**self.spec.fixed, **theta}
             return pred
         R = np.zeros(len(self.lam))

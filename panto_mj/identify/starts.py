@@ -51,7 +51,8 @@ def grid_starts(spec: ModelSpec, extra: list[dict] | None = None) -> list[dict]:
     return [{k: v for k, v in th.items() if k in free} for th in out]
 
 
-def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forward, keep: int = 2):
+def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forward, keep: int = 2,
+           bound: bool = True):
     """Score ``starts`` (one forward solve each, best common scale) and return the ``keep`` best.
 
     Parameters
@@ -65,12 +66,29 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
         σ per channel, N and mm (``R_N``, ``xy_mm``).
     forward : class
         Forward model (``forward(recording, spec).predict(theta)``).
+    bound : bool
+        History models on the reference forward model: abandon a start's step-by-step solve as soon as
+        its misfit so far rules it out (see Notes); the result is the same as without.
 
     Returns
     -------
     list of (χ², θ) sorted by χ² (–, dict); points whose solve failed are left out.
+
+    Notes
+    -----
+    **Bounded search (history models).**  The χ² of a start is a sum of non-negative terms over the
+    samples, minimised over the common scale c.  After the first i samples of its step-by-step solve,
+    min over every real c of the terms so far, plus the position terms so far, is a lower bound on its
+    final χ² (adding samples adds non-negative terms, and the final c is one of the c minimised over).
+    Once ``keep`` starts are complete, a start whose lower bound exceeds the ``keep``-th best complete
+    χ² cannot be among the ``keep`` best: its solve is abandoned there.  The starts returned are
+    therefore exactly those of the unbounded search (ties broken by the order of ``starts`` in both);
+    only the solves of starts that would be discarded are cut short.  The starts are solved last
+    first (the ``extra`` points of :func:`grid_starts`, e.g. a base fit, come last and are usually
+    good), which only changes how early the bound bites.
     """
     from .fit import SOLVE_ERRORS, _default, _forward_for, recording_specs
+    from ..solve.history import Abandoned
     tmpl, specs = recording_specs(recs, spec)
     fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     # parameters the recordings add (alpha, beta of a dynamic recording) start where a fit starts
@@ -78,12 +96,25 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
     free = {p.name: p for p in tmpl.free_params if p.name in extra or p in spec.free_params}
     fixed_scale = [k for k in spec.fixed if k in ("a", "b", "s")]
     sR, sx = sigma.get("R_N", 1.0), sigma.get("xy_mm", 1.0)
+    bounded = bound and spec.stateful and all(
+        isinstance(f, Forward) and type(f).predict is Forward.predict and f.spec.stateful for f in fwds)
+    order = list(range(len(starts)))[::-1] if bounded else list(range(len(starts)))
     scored = []
-    for th in starts:
+    for idx in order:
+        th = starts[idx]
         th = {k: float(np.clip(v, free[k].lower * 1.01, free[k].upper / 1.01)) for k, v in th.items()}
         th = {**extra, **th}
+        worst = sorted(t[0] for t in scored)[keep - 1] if bounded and len(scored) >= keep else None
         try:
-            preds = [f.predict(th) for f in fwds]
+            if worst is None:
+                preds = [f.predict(th) for f in fwds]
+            else:
+                lb = _Bound(worst, fixed_scale, sR, sx, "xy_mm" in sigma)
+                preds = []
+                for r, f in zip(recs, fwds):
+                    preds.append(f.predict(th, monitor=lb.watch(r)))
+        except Abandoned:
+            continue
         except SOLVE_ERRORS:
             continue
         num = den = 0.0
@@ -103,6 +134,38 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
             continue
         scaled = {k: (v * c if k in free and scalable(free[k]) else v) for k, v in th.items()}
         scaled = {k: float(np.clip(v, free[k].lower * 1.01, free[k].upper / 1.01)) for k, v in scaled.items()}
-        scored.append((chi2, scaled))
-    scored.sort(key=lambda t: t[0])
-    return scored[:keep]
+        scored.append((chi2, idx, scaled))
+    scored.sort(key=lambda t: (t[0], t[1]))
+    return [(chi2, th) for chi2, _, th in scored[:keep]]
+
+
+class _Bound:
+    """Running lower bound on a start's χ² over the samples solved so far (see :func:`search`, Notes)."""
+
+    def __init__(self, limit, fixed_scale, sR, sx, use_xy):
+        self.limit, self.fixed, self.sR, self.sx, self.use_xy = limit, bool(fixed_scale), sR, sx, use_xy
+        self.rr = self.pr = self.pp = self.d2 = self.xy = 0.0     # Σr², Σpr, Σp², Σ(p−r)² in N²; xy χ²
+
+    def value(self) -> float:
+        if self.fixed:
+            force = self.d2
+        else:
+            force = self.rr - self.pr * self.pr / self.pp if self.pp > 0 else self.rr
+        return max(force, 0.0) / self.sR ** 2 + self.xy
+
+    def watch(self, rec):
+        """The ``monitor`` of one recording's solve: True (stop) once the bound exceeds the limit."""
+        R, X = np.asarray(rec.R_N, float), rec.xy
+
+        def monitor(i, p, xy):
+            r = R[i]
+            if np.isfinite(r) and np.isfinite(p):
+                self.rr += r * r
+                self.pr += p * r
+                self.pp += p * p
+                self.d2 += (p - r) ** 2
+            if X is not None and self.use_xy:
+                d = (xy - X[i]) / self.sx
+                self.xy += float(np.nansum(d * d))
+            return self.value() > self.limit * (1 + 1e-9)     # a margin for round-off in the sums
+        return monitor

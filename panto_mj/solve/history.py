@@ -30,11 +30,19 @@ from .sensitivity import REL_STEP, Sensitivity, SensitivityError, _Assembly, _ma
 from .prediction import Prediction
 from .solvers import factorize
 
-__all__ = ["solve_history", "history_jacobian", "HistoryError"]
+__all__ = ["solve_history", "history_jacobian", "HistoryError", "Abandoned"]
 
 
 class HistoryError(RuntimeError):
     """An increment could not be solved even after cutting it."""
+
+
+class Abandoned(Exception):
+    """A history solve stopped by its ``monitor`` before the last sample (not a failure of the solve)."""
+
+    def __init__(self, sample: int):
+        super().__init__(f"history solve abandoned after sample {sample}")
+        self.sample = sample
 
 
 def _stateful(model):
@@ -85,7 +93,7 @@ def _newton(model, q, lam, ftol=1e-9, max_iter=30):
     return q, r <= ftol, max_iter, (ev if r <= ftol else None)
 
 
-def solve_history(model, recording, warm=None, substeps: int = 1, need_time: bool | None = None):
+def solve_history(model, recording, warm=None, substeps: int = 1, need_time: bool | None = None, monitor=None):
     """Predict a recording sample by sample.
 
     Parameters
@@ -101,6 +109,10 @@ def solve_history(model, recording, warm=None, substeps: int = 1, need_time: boo
     need_time : bool, optional
         Refuse recordings without ``t_s`` (rate effects); default: when the
         model has a viscous family.
+    monitor : callable, optional
+        ``monitor(i, R_i, xy_i)`` after each sample i (R in N, xy (n_main, 2) in mm); when it returns
+        True the solve stops there and raises :class:`Abandoned` (a multi-start search drops a
+        starting point whose misfit so far already rules it out).
 
     Returns
     -------
@@ -145,6 +157,8 @@ def solve_history(model, recording, warm=None, substeps: int = 1, need_time: boo
         lam_prev = lam[i]
         if t is not None:
             t_prev = t[i]
+        if monitor is not None and i < n - 1 and monitor(i, R[i], xy[i]):
+            raise Abandoned(i)
     return Prediction(R, xy, states, extra, steps)
 
 
