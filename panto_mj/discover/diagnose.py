@@ -37,7 +37,7 @@ from .locate import estimate_sigma, locate
 from .report import FORMAT, alternatives, degeneracy, effect_entry, explain, fit_block, removed_fraction
 from .rupture import rupture_candidates
 from .rupture import attach_rupture
-from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_tasks
+from .search import LIBRARIES, CoarseForward, Task, candidate_effects, defect_fixed, run_split, run_tasks
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
@@ -123,7 +123,7 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
         refit.append(Task(c["label"], [e], recs, st))
     say(f"refitting {len(refit)} leading candidates with every parameter free: "
         + ", ".join(t.label for t in refit))
-    pool = run_tasks(refit, jobs, say)
+    pool = run_split(refit, jobs, say)           # each start of a refit on its own worker
     rup, rskip = rupture_candidates(recs, say)      # only when the recording shows force drops
     return screen, pool + rup, skipped + rskip
 

@@ -26,8 +26,8 @@ from ..model.params import ModelSpec
 from ..parallel.executor import Executor, LocalExecutor
 from .rupture.effect import is_rupture
 
-__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "defect_fixed", "start_for", "thinned",
-           "LIBRARIES"]
+__all__ = ["CoarseForward", "candidate_effects", "Task", "run_tasks", "run_split", "defect_fixed", "start_for",
+           "thinned", "LIBRARIES"]
 
 #: The candidate effects a diagnosis screens, by the physics of the specimen.  ``default``: the
 #: pantographic sheet (the library the selection threshold was calibrated on).  ``woven``: a woven
@@ -168,15 +168,55 @@ class Task:
                                     max_nfev=self.max_nfev, forward=self.forward))
                 except SOLVE_ERRORS:
                     continue
-            if not fits:
-                raise RuntimeError("no start could be solved")
-            fits.sort(key=lambda r: r.chi2)
-            fits[0].log = []                        # keep what goes back through the process pool small
-            out["res"] = fits[0]
-            out["alt_params"] = fits[1].params if len(fits) > 1 else None
+            _best(out, fits)
         except Exception as exc:  # a candidate that cannot be fitted is reported, not fatal
             out["error"] = f"{type(exc).__name__}: {exc}"
         return out
+
+    def split(self) -> list:
+        """One task per starting point when ``start`` is a list of several (see :func:`run_split`)."""
+        if self.start == "search" or isinstance(self.start, dict) or len(self.start) < 2 or \
+                any(is_rupture(e) for e in self.effects):
+            return [self]
+        return [Task(f"{self.label} (start {j + 1}/{len(self.start)})", self.effects, self.recs, [st],
+                     fixed=self.fixed, max_nfev=self.max_nfev, extra=self.extra, forward=self.forward)
+                for j, st in enumerate(self.start)]
+
+
+def _best(out, fits):
+    """``out`` (a task's result dict) given the fits of its starts, in start order: the best by χ²."""
+    if not fits:
+        raise RuntimeError("no start could be solved")
+    fits = sorted(fits, key=lambda r: r.chi2)        # stable: equal χ² keep the order of the starts
+    fits[0].log = []                                  # keep what goes back through the process pool small
+    out["res"] = fits[0]
+    out["alt_params"] = fits[1].params if len(fits) > 1 else None
+
+
+def run_split(tasks, jobs, progress=None):
+    """:func:`run_tasks` with each multi-start task's starts fitted as separate tasks (spread over the
+    workers), then merged: the same result as the task itself (the best fit by χ², the second's
+    parameters as ``alt_params``; a start that cannot be solved is left out, and an error other than
+    that is the task's error, as when its starts run one after another)."""
+    parts = [t.split() for t in tasks]
+    flat = run_tasks([p for ps in parts for p in ps], jobs, progress)
+    out, i = [], 0
+    for t, ps in zip(tasks, parts):
+        got, i = flat[i:i + len(ps)], i + len(ps)
+        if len(ps) == 1:
+            out.append(got[0])
+            continue
+        o = {"label": t.label, "names": [e.name for e in t.effects], "effects": t.effects}
+        bad = [g["error"] for g in got if "res" not in g and g["error"] != "RuntimeError: no start could be solved"]
+        if bad:
+            o["error"] = bad[0]
+        else:
+            try:
+                _best(o, [g["res"] for g in got if "res" in g])
+            except RuntimeError as exc:
+                o["error"] = f"{type(exc).__name__}: {exc}"
+        out.append(o)
+    return out
 
 
 def _call(task):
