@@ -104,6 +104,19 @@ def same(a, b):
     return a["verdict"] == b["verdict"] and [e["label"] for e in a["effects"]] == [e["label"] for e in b["effects"]]
 
 
+def param_change(a, b):
+    """Largest relative change of an effect parameter between two results (None when not comparable)."""
+    if not same(a, b):
+        return None
+    d = 0.0
+    for ea, eb in zip(a["effects"], b["effects"]):
+        for k, v in (ea.get("parameters") or {}).items():
+            w = (eb.get("parameters") or {}).get(k)
+            if isinstance(v, (int, float)) and isinstance(w, (int, float)):
+                d = max(d, abs(v - w) / max(abs(v), 1e-300))
+    return d
+
+
 def _secs(r):
     if not r:
         return "–"
@@ -137,17 +150,18 @@ def main():
                   flush=True)
             if args.json:
                 Path(args.json).write_text(json.dumps(rows, indent=1))
-    print("| case | old s [CPU s] | new s [CPU s] | speed-up (wall) | verdict (new) | effects (new) | same decision |")
-    print("|---|---:|---:|---:|---|---|---|")
+    print("| case | old s [CPU s] | new s [CPU s] | speed-up (wall) | verdict (new) | effects (new) | same decision "
+          "| largest parameter change |")
+    print("|---|---:|---:|---:|---|---|---|---:|")
     for case, r in rows.items():
         o, n = r.get("old", {}), r.get("new", {})
         so, sn = _secs(o), _secs(n)
         sp = f"{o['seconds'] / n['seconds']:.2f}×" if o and n and not o.get("timeout") and not n.get("timeout") \
             else "–"
         eff = ", ".join(e["label"] for e in n.get("effects", [])) or "–"
-        ok = same(o, n)
+        ok, dp = same(o, n), param_change(o, n)
         print(f"| {case} | {so} | {sn} | {sp} | {n.get('verdict', '–')} | {eff} | "
-              f"{'–' if ok is None else ('yes' if ok else 'NO')} |")
+              f"{'–' if ok is None else ('yes' if ok else 'NO')} | {'–' if dp is None else f'{dp:.1e}'} |")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 
     python benchmarks/profile_discovery.py CASE [--out prof.pstats] [--seconds N]
 
-CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``cycle12x2`` (a 12×2 cycle with pivot
+CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``real30x5`` (data/real/ 30×5, the 150 × 450 mm
+specimen), ``cycle12x2`` (a 12×2 cycle with pivot
 plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions).  Runs ``diagnose`` on one
 worker (jobs=1, so the profile sees every fit).  ``--seconds N`` stops the run after N s (SIGALRM)
 and keeps the partial profile.  Prints the top functions by cumulative time and the call counts of
@@ -30,6 +31,8 @@ from panto_mj.io.recording import read_recording  # noqa: E402
 def case(name):
     if name == "real":
         return read_recording(ROOT / "data" / "real" / "cao2008_glass_plain_115x230")
+    if name == "real30x5":
+        return read_recording(ROOT / "data" / "real" / "cao2008_glass_plain_150x450")
     if name == "cycle12x2":
         from panto_mj.identify.synthetic import synthetic_recording
         from panto_mj.model.effects import LocalDefect, PivotPlasticity
@@ -40,7 +43,7 @@ def case(name):
         spec = ModelSpec(Lattice(12, 2, 13.0, 4), u_max=12.0, effects=[PivotPlasticity(), LocalDefect(pivot=16)])
         return synthetic_recording(spec, {"a": 6.5, "b": 2.0, "s": 2.2, "psi_y": 0.2, "defect_factor": 0.15},
                                    u, seed=11, description="12x2 cycle: pivot plasticity + weak pivot 16")
-    raise SystemExit(f"unknown case {name!r}: real or cycle12x2")
+    raise SystemExit(f"unknown case {name!r}: real, real30x5 or cycle12x2")
 
 
 class _Stop(BaseException):       # not an Exception: the candidate fits catch those

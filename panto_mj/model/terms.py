@@ -108,6 +108,17 @@ def _curvature_pattern():
 _H_ROW, _H_COL, _H_SIGN, _H_SRC = _curvature_pattern()
 
 
+def _curvature_map():
+    """(8, 64) matrix taking the 8 curvature values W of an element to its flattened Hessian: each of the
+    32 entries gets exactly one ±W (no entry twice), so W @ map equals the scatter, bit for bit."""
+    C = np.zeros((8, 64))
+    C[_H_SRC, _H_ROW * 8 + _H_COL] = _H_SIGN
+    return C
+
+
+_H_MAP = _curvature_map()
+
+
 @dataclass
 class Angle:
     """Springs on the signed angle from e₁ = x_b − x_a to e₂ = x_d − x_c.
@@ -182,9 +193,8 @@ def angle_terms(X, quads, parts, hessian=True):
         r4 = r2 * r2
         m0, m1 = 2 * ex * ey / r4, (ey * ey - ex * ex) / r4       # ∂²θ_v/∂e_v² = [[m0, m1], [m1, −m0]]
         W = np.stack([m0, m1, m1, -m0], axis=-1).reshape(n, 8) * de[:, None]
-        H = (d2e[:, None, None] * G[:, :, None]) * G[:, None, :]
-        H[:, _H_ROW, _H_COL] += W[:, _H_SRC] * _H_SIGN
-        H = H.reshape(n, 64)
+        H = ((d2e[:, None] * G)[:, :, None] * G[:, None, :]).reshape(n, 64)
+        H += W @ _H_MAP                             # the curvature entries (a product, not a fancy-index scatter)
     return [(e[lo:hi], grad[lo:hi], H[lo:hi] if hessian else None) for lo, hi in zip(bounds[:-1], bounds[1:])]
 
 
