@@ -22,7 +22,8 @@ import time
 from ..model.effects import all_locations
 from ..model.effects.compose import compatible
 from .locate import Z_WHITE, locate
-from .search import CoarseForward, Task, run_tasks, start_for
+from .report import degeneracy
+from .search import CoarseForward, Task, run_split, run_tasks, start_for
 from .selection import CHI2_ADEQUATE, D_CRIT, cv_evidence, evidence
 
 __all__ = ["forward_backward", "adequate", "JOINT_NFEV"]
@@ -111,6 +112,9 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
     extra.sort(key=lambda p: p["evidence"]["D"])
     for p in singles + extra:
         src.update({k: v for k, v in _sources(p["res"], p["effects"]).items() if k != "base"})
+    # single fits made against a base model with no proper fit (parameters at bounds) give an added effect
+    # values that are no start for a joint refit: the effect then also starts at its own starting values
+    degenerate = degeneracy(base) is not None
     chosen, cur, steps, trials = [], base, [], []
     fits = {(): base}                                 # fitted effect sets (by labels) → FitResult
     for p in singles:
@@ -138,8 +142,11 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
             srcs = {**src, **_sources(cur, chosen)}
             for p in tries:
                 effs = chosen + p["effects"]
-                tasks.append(Task(" + ".join(e.label() for e in effs), effs, recs, start_for(effs, srcs),
-                                  max_nfev=JOINT_NFEV))
+                st = start_for(effs, srcs)
+                if degenerate:
+                    own = start_for(effs, {**srcs, p["effects"][0].label(): {}})
+                    st = [st, own] if own != st else st
+                tasks.append(Task(" + ".join(e.label() for e in effs), effs, recs, st, max_nfev=JOINT_NFEV))
             if rescore_places:                        # the current fit's ranking of places goes first
                 tasks = _rescored(recs, cur, chosen, srcs, set()) + tasks
                 seen = set()
@@ -148,7 +155,7 @@ def forward_backward(recs, base, pool, *, screened=(), jobs=1, progress=None, ma
             options, done = [], 0
             for batch in _batches(tasks, jobs):
                 done += len(batch)
-                for t, o in zip(batch, run_tasks(batch, jobs, say)):
+                for t, o in zip(batch, run_split(batch, jobs, say)):
                     if "res" in o:
                         options.append((t.effects, o["res"]))
                         fits[tuple(sorted(e.label() for e in t.effects))] = o["res"]
