@@ -83,8 +83,9 @@ def run_case(tree, case, jobs, timeout, report_to=None):
     code = CHILD.format(args=(kind, name, physics, jobs, str(ROOT), report_to))
     t0, c0 = time.perf_counter(), _cpu()
     try:
+        # cwd = the tree: ``python -c`` puts the working directory before PYTHONPATH on sys.path
         out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                             timeout=timeout)
+                             timeout=timeout, cwd=str(tree))
     except subprocess.TimeoutExpired:
         return {"seconds": time.perf_counter() - t0, "timeout": True}
     for line in out.stdout.splitlines():
