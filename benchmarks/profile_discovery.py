@@ -2,10 +2,10 @@
 
     python benchmarks/profile_discovery.py CASE [--out prof.pstats] [--seconds N]
 
-CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``rec_NN`` (a concealed recording of
-data/concealed/, e.g. the 12×2 rupture sheet rec_45), ``cycle12x2`` (a 12×2 cycle with pivot
-plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with positions), ``dyn4x1`` (a dynamic
-ramp-and-hold of a 4×1 sheet with pivot friction, force only).  Runs ``diagnose`` on one
+CASE: ``real`` (data/real/ 20×5 woven-fabric curve), ``real30x5`` (data/real/ 30×5, the 150 × 450 mm
+specimen), ``rec_NN`` (a concealed recording of data/concealed/, e.g. the 12×2 rupture sheet rec_45),
+``cycle12x2`` (a 12×2 cycle with pivot plasticity ψ_y = 0.2 rad and a weak pivot, factor 0.15, with
+positions), ``dyn4x1`` (a dynamic ramp-and-hold of a 4×1 sheet with pivot friction, force only).  Runs ``diagnose`` on one
 worker (jobs=1, so the profile sees every fit).  ``--seconds N`` stops the run after N s (SIGALRM)
 and keeps the partial profile.  Prints the top functions by cumulative time and the call counts of
 the solver entry points.
@@ -32,6 +32,8 @@ from panto_mj.io.recording import read_recording  # noqa: E402
 def case(name):
     if name == "real":
         return read_recording(ROOT / "data" / "real" / "cao2008_glass_plain_115x230")
+    if name == "real30x5":
+        return read_recording(ROOT / "data" / "real" / "cao2008_glass_plain_150x450")
     if name == "cycle12x2":
         from panto_mj.identify.synthetic import synthetic_recording
         from panto_mj.model.effects import LocalDefect, PivotPlasticity
@@ -46,7 +48,7 @@ def case(name):
         return dynamic_case()
     if name.startswith("rec_"):
         return read_recording(ROOT / "data" / "concealed" / name)
-    raise SystemExit(f"unknown case {name!r}: real, cycle12x2, dyn4x1 or a concealed recording rec_NN")
+    raise SystemExit(f"unknown case {name!r}: real, real30x5, cycle12x2, dyn4x1 or a concealed recording rec_NN")
 
 
 def dynamic_case(tau_f=0.01, seed=0):

@@ -38,7 +38,7 @@ from .report import FORMAT, alternatives, degeneracy, effect_entry, explain, fit
 from .rupture import rupture_candidates
 from .rupture import attach_rupture
 from .search import (BASE_KEYS, LIBRARIES, SCREEN_NFEV, CoarseForward, Task, base_values, candidate_effects,
-                     defect_fixed, run_tasks)
+                     defect_fixed, run_split, run_tasks)
 from .selection import CHI2_ADEQUATE, D_CRIT, FDR_TARGET, K_FOLDS, evidence
 
 __all__ = ["diagnose", "Diagnosis", "estimate_sigma", "FORMAT", "CoarseForward", "null_statistic"]
@@ -127,7 +127,7 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
         refit.append(Task(c["label"], [e], recs, st))
     say(f"refitting {len(refit)} leading candidates with every parameter free: "
         + ", ".join(t.label for t in refit))
-    pool = run_tasks(refit, jobs, say)
+    pool = run_split(refit, jobs, say)           # each start of a refit on its own worker
     rup, rskip = rupture_candidates(recs, say, jobs)  # only when the recording shows force drops
     return screen, pool + rup, skipped + rskip
 
