@@ -141,5 +141,8 @@ def test_diagnosis_reports_the_decay_law_of_a_dynamic_recordings_hold():
 def test_dynamic_screening_starts_reach_down_to_the_effect_nearly_off():
     from panto_mj.discover.search import dynamic_grid
     from panto_mj.model.effects import PivotViscosity
-    g = dynamic_grid(PivotViscosity.params[0])
-    assert g[0] == pytest.approx(3e-4) and g[-1] == pytest.approx(10.0) and len(g) == 5
+    p = PivotViscosity.params[0]
+    g = dynamic_grid(p)
+    # from just above the bound, below the smallest viscosity of the dynamic calibration (5e-5 N·mm·s/rad,
+    # which a bound at 1e-4 could not reach), up to the quasi-static grid's top
+    assert g[0] == pytest.approx(3 * p.lower) and g[0] < 5e-5 and g[-1] == pytest.approx(10.0) and len(g) == 5

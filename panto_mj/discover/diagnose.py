@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, NumericalWarnings
+from ..identify.dynamic_forward import DEFAULT_SUBSTEPS, resolve_substeps
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.starts import grid_starts, search as grid_search
 from ..model.estimates import eq16
@@ -100,9 +101,14 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
                    fixed=defect_fixed(d, base.params), max_nfev=SCREEN_NFEV) for d in locs]
     screen = run_tasks(tasks, jobs)
     ok = sorted((c for c in screen if "res" in c), key=lambda c: c["res"].chi2)
+    dynamic = all(getattr(r, "mass", None) is not None for r in recs)
+    # the three best effects, one per name; on a dynamic recording every effect: an 8-evaluation screening
+    # fit there does not rank (rec_46: the base fit's b : s valley is degenerate and β has absorbed the
+    # pivot damping, so pivot viscosity's screening fit is still at ΔBIC +1 where its fit reaches −700)
+    n_top = len(cands) if dynamic else 3
     top, names = [], set()
-    for c in ok:                                  # the three best effects, one per name
-        if c["names"][0] != "local_defect" and c["names"][0] not in names and len(top) < 3:
+    for c in ok:
+        if c["names"][0] != "local_defect" and c["names"][0] not in names and len(top) < n_top:
             top.append(c)
             names.add(c["names"][0])
     for kind in ("pivot", "segment"):             # and the two best places of each defect kind
@@ -110,7 +116,6 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
                 (c["effects"][0].pivot is not None) == (kind == "pivot")][:2]
     refit = []
     degenerate = degeneracy(base) is not None
-    dynamic = all(getattr(r, "mass", None) is not None for r in recs)
     for c in top:
         e, res = c["effects"][0], c["res"]
         own = {p.name: res.params[p.name] for p in e.params}
@@ -180,6 +185,11 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     say = progress or (lambda s: None)
     say("base fit")
     base = _base_fit(recs)
+    recs, steps = _resolve_time_step(recs, base)
+    if steps:
+        say("time step of the dynamic forward model refined (" + ", ".join(
+            f"{t['substeps']} steps per sample" for t in steps) + "): base fit again")
+        base = _base_fit(recs)
     located = locate(recs, base)
     note = _sigma_note(recordings, base.sigma)
     report = {"format": FORMAT, "verdict": "none", "effects": [], "effect": None, "alternatives": [],
@@ -190,7 +200,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
                         "estimated": sorted({k for r in recordings for k in base.sigma if k not in r.sigma}),
                         "note": note},
               "tests": {**{k: located[k] for k in ("channels", "whiteness", "per_node", "per_phase", "per_range")},
-                        **_decay_tests(recs)},
+                        **_decay_tests(recs), **({"time_step": steps} if steps else {})},
               "selection": {"criterion": "per-channel likelihood, σ profiled, BIC penalty",
                             "decisive_if_delta_bic_below": -D_CRIT, "false_discovery_target": FDR_TARGET,
                             "cv_folds": K_FOLDS, "adequate_chi2_dof": CHI2_ADEQUATE, "physics": physics},
@@ -290,6 +300,25 @@ def null_statistic(recs, jobs=1) -> float:
     """Smallest ΔBIC (D) of any candidate against the base fit, searched even at noise (calibration)."""
     d = diagnose(recs, jobs=jobs, max_effects=1, force_search=True)
     return d.report["selection"]["min_delta_bic"]
+
+
+def _resolve_time_step(recs, base):
+    """Dynamic recordings whose forward model's time step is too coarse for the noise at the base fit
+    (:func:`~panto_mj.identify.dynamic_forward.resolve_substeps`) get a finer one, used by every later
+    fit; returns (recordings, one entry per recording changed)."""
+    out, changed = [], []
+    for r in recs:
+        if getattr(r, "mass", None) is None:
+            out.append(r)
+            continue
+        n, e = resolve_substeps(r, None, base.params, base.sigma["R_N"])
+        if n != (r.substeps or DEFAULT_SUBSTEPS):
+            r = copy.copy(r)
+            r.substeps = n
+            changed.append({"recording": str(r.path) if r.path else None, "substeps": n,
+                            "step_error_chi2_per_sample": e})
+        out.append(r)
+    return out, changed
 
 
 def _base_fit(recs):

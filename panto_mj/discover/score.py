@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..identify.fit import recording_specs
+from ..identify.fit import forward_for, recording_specs
 from ..identify.forward import Forward
 from ..model.effects.compose import compose
 from ..model.loading import BIAS
@@ -77,8 +77,9 @@ def score_places(recs, res, effects, places, forward=None) -> list[dict]:
     umax = max(float(np.max(np.abs(r.u_mm))) for r in recs)
     spec = ModelSpec(recs[0].lattice, u_max=umax, effects=effs, test=getattr(recs[0], "test", BIAS))
     old = _names(effects)                      # names in the fit res
-    theta = {k: res.params[k] for k in ("a", "b", "s")}
-    to_new, new = {k: k for k in ("a", "b", "s")}, []
+    keys = [k for k in ("a", "b", "s", "alpha", "beta") if k in res.params]   # damping: dynamic recordings
+    theta = {k: res.params[k] for k in keys}
+    to_new, new = {k: k for k in keys}, []
     for e in effs:
         inner = getattr(e, "inner", e)
         for p, q in zip(inner.params, e.params):
@@ -91,13 +92,14 @@ def score_places(recs, res, effects, places, forward=None) -> list[dict]:
                 new.append((q.name, inner))
     cols = [to_new[n] for n in res.names]
     names = cols + [n for n, _ in new]
-    pspec = {p.name: p for p in spec.params}
+    tmpl, specs = recording_specs(recs, spec)      # a dynamic recording's spec carries alpha, beta
+    pspec = {p.name: p for p in tmpl.params}
     dth = np.array([theta[n] if pspec[n].log else 1.0 for n in names])
     rows, resid = [], []
     try:
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            for i, (rec, sp) in enumerate(zip(recs, recording_specs(recs, spec)[1])):
-                fw = forward(rec, sp)
+            for i, (rec, sp) in enumerate(zip(recs, specs)):
+                fw = forward_for(forward, rec, sp)   # a dynamic recording: the dynamic forward model
                 pred = fw.predict(theta)
                 sens = fw.jacobian(theta, names, pred)
                 for c in res.channels:

@@ -260,7 +260,7 @@ def _fit(recordings, spec: ModelSpec | None = None, *, channels=CHANNELS, start:
     if not chans:
         raise InputError("the recordings hold no finite samples in the channels asked for "
                          f"({', '.join(channels)})")
-    fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
+    fwds = [forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     use_sens = all(getattr(f, "analytic_jacobian", False) for f in fwds)
     counter = {"solves": 0, "sensitivities": 0}
     stages = {}
@@ -454,7 +454,7 @@ def _jacobian_of(fwd, theta, names, base):
     return type(sub)(list(names), R, xy, None)
 
 
-def _forward_for(forward, rec, spec):
+def forward_for(forward, rec, spec):
     """The forward model of one recording.
 
     For a spec with mass (a dynamic recording) a quasi-static reference forward model (``Forward`` or a

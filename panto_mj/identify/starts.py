@@ -87,10 +87,10 @@ def search(recs, spec: ModelSpec, starts: list[dict], sigma: dict, forward=Forwa
     first (the ``extra`` points of :func:`grid_starts`, e.g. a base fit, come last and are usually
     good), which only changes how early the bound bites.
     """
-    from .fit import SOLVE_ERRORS, _default, _forward_for, recording_specs
+    from .fit import SOLVE_ERRORS, _default, forward_for, recording_specs
     from ..solve.history import Abandoned
     tmpl, specs = recording_specs(recs, spec)
-    fwds = [_forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
+    fwds = [forward_for(forward, r, sp) for r, sp in zip(recs, specs)]
     # parameters the recordings add (alpha, beta of a dynamic recording) start where a fit starts
     extra = {p.name: _default(p) for p in tmpl.free_params if p.name not in {q.name for q in spec.free_params}}
     free = {p.name: p for p in tmpl.free_params if p.name in extra or p in spec.free_params}

@@ -68,6 +68,9 @@ class Recording:
         machine's travel and ``R_N`` its reaction along the test's direction.
     mass : Inertia or None -- the JSON ``specimen.mass`` (line density g/mm, pivot mass g): a dynamic
         recording, analysed with inertia (``t_s`` required); None: quasi-static.
+    substeps : int or None -- not in the files: time steps per sample interval of the dynamic forward
+        model, set by an analysis that resolved the time step for this recording
+        (:func:`panto_mj.identify.dynamic_forward.resolve_substeps`); None: the forward model's default.
     """
 
     path: Path | None
@@ -86,6 +89,7 @@ class Recording:
     comments: list = field(default_factory=list)
     test: LoadCase = BIAS
     mass: object = None
+    substeps: int | None = None
 
     @property
     def n_samples(self) -> int:

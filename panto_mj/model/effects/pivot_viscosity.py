@@ -12,7 +12,9 @@ class PivotViscosity(Effect):
     name = "pivot_viscosity"
     doc = ("rate-dependent pivot torsion: a dashpot c (N·mm·s/rad) in parallel with each pivot's "
            "shear spring; force grows with speed, loops open on unloading, force relaxes in holds")
-    params = (ParamSpec("c_visc", "N·mm·s/rad", 1e-4, 1e4, doc="pivot viscosity per quadrant angle", start=0.3,
+    # lower bound 1e-6: in a test of milliseconds the relevant c is 1e-5–1e-3 (c/s ≈ 45 µs at c = 1e-4),
+    # of the order of the base model's own pivot damping β·s; a bound at 1e-4 missed c = 5e-5
+    params = (ParamSpec("c_visc", "N·mm·s/rad", 1e-6, 1e4, doc="pivot viscosity per quadrant angle", start=0.3,
                         grid=(0.1, 1.0, 10.0)),)
     stateful = True
     needs_time = True
