@@ -6,7 +6,7 @@ The selection threshold D_CRIT (:mod:`panto_mj.discover.selection`) was calibrat
 base-model data (docs/results/calibration.md).  This script checks it on dynamic recordings made by a
 generator other than both the diagnosis' forward model and the concealed dynamic set:
 
-* generator: the reference Newmark integrator at **16 steps per sample** (the fit takes 4; the
+* generator: the reference Newmark integrator at **16 steps per sample** (the fit takes 4 unless the diagnosis resolves a finer step at its base fit; the
   concealed set rec_46 … is MuJoCo's), on lattices the concealed set does not use (4×1 at 8 mm and
   12 mm pitch, two links per segment), ramp-and-hold protocols of other ramps and amplitudes, other
   damping α, β, Gaussian force noise σ = 2e-4 N (given in the metadata);
@@ -32,7 +32,7 @@ from scipy import stats
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from panto_mj.discover.diagnose import diagnose  # noqa: E402
+from panto_mj.discover.diagnose import diagnose, resolve_time_step  # noqa: E402
 from panto_mj.discover.search import CoarseForward, Task, base_values  # noqa: E402
 from panto_mj.discover.selection import D_CRIT, evidence  # noqa: E402
 from panto_mj.identify.fit import fit  # noqa: E402
@@ -105,8 +105,11 @@ def main():
             t0 = time.perf_counter()
             rec = recording(eff, th, lat, prot, damp, seed)
             base = fit([rec], forward=CoarseForward)
+            recs, steps = resolve_time_step([with_sigma(rec)], base)    # the time step as the diagnosis sets it
+            if steps:
+                base = fit(recs, forward=CoarseForward)
             # the true effect fitted as a diagnosis' candidate is: its dynamic grid at the base fit, then a fit
-            got = Task(eff.label(), [eff], [with_sigma(rec)], "search", max_nfev=60,
+            got = Task(eff.label(), [eff], recs, "search", max_nfev=60,
                        extra=[base_values(base.params)])()
             if "res" not in got:
                 raise RuntimeError(f"{name}: the fit with the true effect failed: {got['error']}")
@@ -115,7 +118,7 @@ def main():
             rows.append({"name": name, "truth": eff.name, "parameters": th,
                          "base_chi2_dof": base.chi2 / base.dof, "effect_chi2_dof": withe.chi2 / withe.dof,
                          "fitted": {p.name: withe.params[p.name] for p in eff.params},
-                         "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
+                         "substeps": recs[0].substeps or 4, "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
             print(rows[-1], flush=True)
             save()
 
@@ -130,6 +133,7 @@ def main():
                      "base_chi2_dof": rep["base_fit"]["chi2_dof"],
                      "min_delta_bic": rep["selection"].get("min_delta_bic"),
                      "false_discovery": rep["verdict"] in ("explained", "partial"),
+                     "substeps": ([t["substeps"] for t in rep["tests"].get("time_step", [])] or [4])[0],
                      "seconds": round(time.perf_counter() - t0, 1)})
         print(rows[-1], flush=True)
         save()
@@ -140,12 +144,12 @@ def main():
     k, n = sum(r["false_discovery"] for r in fd), len(fd)
     km, nm = sum(r["missed"] for r in mi), len(mi)
     print(f"\nthreshold D_CRIT = {D_CRIT:g}")
-    print(f"{'recording':>16} {'truth':>16} {'base χ²/dof':>11} {'outcome':>26} {'D':>9} {'s':>6}")
+    print(f"{'recording':>16} {'truth':>16} {'steps':>5} {'base χ²/dof':>11} {'outcome':>26} {'D':>9} {'s':>6}")
     for r in rows:
         oc = (f"{r['verdict']} {'+'.join(r['found'])}" if r["truth"] == "none" else
               ("missed" if r["missed"] else "detected"))
         dv = r.get("delta_bic") if r["truth"] != "none" else r.get("min_delta_bic")
-        print(f"{r['name']:>16} {r['truth']:>16} {r['base_chi2_dof']:11.3g} {oc:>26} "
+        print(f"{r['name']:>16} {r['truth']:>16} {r.get('substeps', 4):5d} {r['base_chi2_dof']:11.3g} {oc:>26} "
               f"{'-' if dv is None else f'{dv:9.1f}':>9} {r['seconds']:6.0f}")
     print(f"false discoveries {k}/{n} (95 % upper bound {upper95(k, n):.0%}); "
           f"misses {km}/{nm} (95 % upper bound {upper95(km, nm):.0%})")

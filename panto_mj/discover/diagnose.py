@@ -185,7 +185,7 @@ def diagnose(recordings, *, jobs=None, progress=None, max_defects=24, max_effect
     say = progress or (lambda s: None)
     say("base fit")
     base = _base_fit(recs)
-    recs, steps = _resolve_time_step(recs, base)
+    recs, steps = resolve_time_step(recs, base)
     if steps:
         say("time step of the dynamic forward model refined (" + ", ".join(
             f"{t['substeps']} steps per sample" for t in steps) + "): base fit again")
@@ -302,7 +302,7 @@ def null_statistic(recs, jobs=1) -> float:
     return d.report["selection"]["min_delta_bic"]
 
 
-def _resolve_time_step(recs, base):
+def resolve_time_step(recs, base):
     """Dynamic recordings whose forward model's time step is too coarse for the noise at the base fit
     (:func:`~panto_mj.identify.dynamic_forward.resolve_substeps`) get a finer one, used by every later
     fit; returns (recordings, one entry per recording changed)."""
