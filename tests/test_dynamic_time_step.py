@@ -62,3 +62,19 @@ def test_score_test_of_places_does_not_rank_a_dynamic_recording_quasi_statically
     res = fit([rec], start=theta, max_nfev=3)
     assert {"alpha", "beta"} <= set(res.params)
     assert score_places([rec], res, [], all_locations(rec.lattice)) == []
+
+
+
+def test_a_dynamic_recording_without_sigma_is_warned_about():
+    """The data-only σ assumes a response smooth over 16 samples; a ringing one is not: the report says
+    so (the estimate is many times the true σ here) and asks for σ."""
+    from panto_mj.discover.diagnose import _sigma_note
+    from panto_mj.discover.locate import estimate_sigma
+    rec, *_ = _recording(beta=5e-6, seed=3)
+    given = dict(rec.sigma)
+    rec.sigma = {}
+    est = estimate_sigma(rec)
+    assert est["R_N"] > 5 * given["R_N"]
+    assert "Give σ in the recording" in _sigma_note([rec], est)
+    rec.sigma = given
+    assert "Give σ" not in _sigma_note([rec], given)

@@ -69,8 +69,15 @@ def _sigma_note(recordings, sigma):
     txt = ", ".join(f"{k} = {sigma[k]:.3g} {'N' if k == 'R_N' else 'mm'}" for k in sorted(sigma))
     if not est:
         return f"Noise σ as given in the recording ({txt})."
-    return (f"No σ was given for {', '.join(est)}: it was estimated from the data alone (pooled residuals of "
+    note = (f"No σ was given for {', '.join(est)}: it was estimated from the data alone (pooled residuals of "
             f"block-wise cubic fits in u order), σ {txt}; every χ² below is relative to this estimate.")
+    if any(getattr(r, "mass", None) is not None for r in recordings):
+        # the estimator needs a response smooth over 16 samples; a ringing one is not (measured on the
+        # concealed dynamic set: 25–450× the true σ), and no data-only estimate tried was reliable there
+        note += (" This recording is dynamic: a ringing reaction is not smooth over the estimator's blocks, so"
+                 " the estimate can be many times the true σ (25–450× on the concealed dynamic recordings) and"
+                 " a misfit can pass for noise. Give σ in the recording's JSON (sigma.R_N, N).")
+    return note
 
 
 def _check(recs):
