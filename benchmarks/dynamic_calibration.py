@@ -35,6 +35,7 @@ sys.path.insert(0, str(ROOT))
 from panto_mj.discover.diagnose import diagnose, resolve_time_step  # noqa: E402
 from panto_mj.discover.search import CoarseForward, Task, base_values  # noqa: E402
 from panto_mj.discover.selection import D_CRIT, evidence  # noqa: E402
+from panto_mj.identify.dynamic_forward import DEFAULT_SUBSTEPS  # noqa: E402
 from panto_mj.identify.fit import fit  # noqa: E402
 from panto_mj.io.recording import make_recording  # noqa: E402
 from panto_mj.model.dynamic import Dynamics  # noqa: E402
@@ -118,7 +119,7 @@ def main():
             rows.append({"name": name, "truth": eff.name, "parameters": th,
                          "base_chi2_dof": base.chi2 / base.dof, "effect_chi2_dof": withe.chi2 / withe.dof,
                          "fitted": {p.name: withe.params[p.name] for p in eff.params},
-                         "substeps": recs[0].substeps or 4, "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
+                         "substeps": recs[0].substeps or DEFAULT_SUBSTEPS, "delta_bic": D, "missed": bool(D > -D_CRIT), "seconds": round(time.perf_counter() - t0, 1)})
             print(rows[-1], flush=True)
             save()
 
@@ -133,7 +134,7 @@ def main():
                      "base_chi2_dof": rep["base_fit"]["chi2_dof"],
                      "min_delta_bic": rep["selection"].get("min_delta_bic"),
                      "false_discovery": rep["verdict"] in ("explained", "partial"),
-                     "substeps": ([t["substeps"] for t in rep["tests"].get("time_step", [])] or [4])[0],
+                     "substeps": ([t["substeps"] for t in rep["tests"].get("time_step", [])] or [DEFAULT_SUBSTEPS])[0],
                      "seconds": round(time.perf_counter() - t0, 1)})
         print(rows[-1], flush=True)
         save()
@@ -149,7 +150,7 @@ def main():
         oc = (f"{r['verdict']} {'+'.join(r['found'])}" if r["truth"] == "none" else
               ("missed" if r["missed"] else "detected"))
         dv = r.get("delta_bic") if r["truth"] != "none" else r.get("min_delta_bic")
-        print(f"{r['name']:>16} {r['truth']:>16} {r.get('substeps', 4):5d} {r['base_chi2_dof']:11.3g} {oc:>26} "
+        print(f"{r['name']:>16} {r['truth']:>16} {r.get('substeps', DEFAULT_SUBSTEPS):5d} {r['base_chi2_dof']:11.3g} {oc:>26} "
               f"{'-' if dv is None else f'{dv:9.1f}':>9} {r['seconds']:6.0f}")
     print(f"false discoveries {k}/{n} (95 % upper bound {upper95(k, n):.0%}); "
           f"misses {km}/{nm} (95 % upper bound {upper95(km, nm):.0%})")

@@ -1,6 +1,7 @@
 """The dynamic forward model's time step is resolved against the noise (a lightly damped sheet whose
-higher modes ring through the test needs more than the default 4 steps per sample), and the score
-test of defect places runs on dynamic recordings (α, β carried)."""
+higher modes ring through the test needs more than the default 4 steps per sample); the score test of
+defect places does not rank dynamic recordings with quasi-static predictions; a dynamic recording
+without σ is warned about."""
 import numpy as np
 
 from panto_mj.discover.score import score_places
@@ -62,7 +63,6 @@ def test_score_test_of_places_does_not_rank_a_dynamic_recording_quasi_statically
     res = fit([rec], start=theta, max_nfev=3)
     assert {"alpha", "beta"} <= set(res.params)
     assert score_places([rec], res, [], all_locations(rec.lattice)) == []
-
 
 
 def test_a_dynamic_recording_without_sigma_is_warned_about():

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, NumericalWarnings
-from ..identify.dynamic_forward import DEFAULT_SUBSTEPS, resolve_substeps
+from ..identify.dynamic_forward import DEFAULT_SUBSTEPS, is_dynamic, resolve_substeps
 from ..identify.fit import SOLVE_ERRORS, fit
 from ..identify.starts import grid_starts, search as grid_search
 from ..model.estimates import eq16
@@ -71,7 +71,7 @@ def _sigma_note(recordings, sigma):
         return f"Noise σ as given in the recording ({txt})."
     note = (f"No σ was given for {', '.join(est)}: it was estimated from the data alone (pooled residuals of "
             f"block-wise cubic fits in u order), σ {txt}; every χ² below is relative to this estimate.")
-    if any(getattr(r, "mass", None) is not None for r in recordings):
+    if any(is_dynamic(r) for r in recordings):
         # the estimator needs a response smooth over 16 samples; a ringing one is not (measured on the
         # concealed dynamic set: 25–450× the true σ), and no data-only estimate tried was reliable there
         note += (" This recording is dynamic: a ringing reaction is not smooth over the estimator's blocks, so"
@@ -108,7 +108,7 @@ def _pool(recs, base, located, jobs, say, max_defects, physics="default"):
                    fixed=defect_fixed(d, base.params), max_nfev=SCREEN_NFEV) for d in locs]
     screen = run_tasks(tasks, jobs)
     ok = sorted((c for c in screen if "res" in c), key=lambda c: c["res"].chi2)
-    dynamic = all(getattr(r, "mass", None) is not None for r in recs)
+    dynamic = all(is_dynamic(r) for r in recs)
     # the three best effects, one per name; on a dynamic recording every effect: an 8-evaluation screening
     # fit there does not rank (rec_46: the base fit's b : s valley is degenerate and β has absorbed the
     # pivot damping, so pivot viscosity's screening fit is still at ΔBIC +1 where its fit reaches −700)
@@ -315,7 +315,7 @@ def resolve_time_step(recs, base):
     fit; returns (recordings, one entry per recording changed)."""
     out, changed = [], []
     for r in recs:
-        if getattr(r, "mass", None) is None:
+        if not is_dynamic(r):
             out.append(r)
             continue
         n, e = resolve_substeps(r, None, base.params, base.sigma["R_N"])
